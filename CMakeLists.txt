@@ -36,11 +36,13 @@ find_package(nlohmann_json 3 REQUIRED)
 # Found once here so every module sees the same imported targets; only the few translation units
 # that need them include their headers.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
-find_package(PCL REQUIRED COMPONENTS common io)
+find_package(PCL REQUIRED COMPONENTS common io filters)
 find_package(octomap REQUIRED)
+find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)
 
 # Modules in dependency order; a module folder joins the build when its first code arrives.
-foreach(module lcmtypes estimation mobility_services executive planners controllers maps sim apps)
+foreach(module lcmtypes estimation mobility_services controllers maps planners executive sim apps)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

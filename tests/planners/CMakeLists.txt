@@ -1,0 +1,6 @@
+# Tests of planners/ (label: planners), one folder per sub-module.
+foreach(sub global local landing exploration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
