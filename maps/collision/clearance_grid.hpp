@@ -1,0 +1,85 @@
+#pragma once
+// The collision world's acceleration (internal to maps/collision): per map voxel, whether the
+// vehicle is free for ANY centre inside that voxel, blocked for any, or neither (the exact test
+// must decide). Built once per snapshot; a query is one bit lookup.
+//
+// Storage: bricks of 8 x 8 x 8 voxels, allocated only where the snapshot knows something (and one
+// brick around known free space), indexed by a dense table over the planning bounds. A brick holds
+// four 512-bit masks (free, occupied, sure-free, sure-blocked), bit x + 8 y in word z.
+//
+// How sure-free / sure-blocked are found: a voxel is "blocked" when it is occupied, or unknown and
+// unknown counts as occupied (outside the bubble). Every blocked voxel that has a non-blocked face
+// neighbour (a surface voxel) stamps the offsets at which it can touch the grown shape from some
+// point of a voxel (clears sure-free) and those at which it touches it from every point (sets
+// sure-blocked). Stamping surface voxels only is enough: on the voxel line from a cell to any
+// blocked voxel, the first blocked voxel is a surface voxel and is no farther on any axis. Offsets
+// are conservative (touching counts as overlap), so a sure answer always equals the exact one.
+//
+// Thread-safety: immutable after construction, const lookups.
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "maps/collision/collision_world.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace hero::maps {
+
+class ClearanceGrid {
+ public:
+  enum class Answer : std::uint8_t { Free, Blocked, Unsure };
+
+  // reach_m: half extent of the grown shape per axis. Throws std::invalid_argument when the bounds
+  // would need more than kMaxBricks bricks.
+  ClearanceGrid(const octomap::OcTree& tree, const CollisionWorldParams& params,
+                const AlignedBox& bounds, const Eigen::Vector3d& reach_m);
+
+  // For a point inside the bounds.
+  Answer classify(const Eigen::Vector3d& p) const;
+
+  std::size_t bricks() const { return bricks_.size(); }
+  std::size_t bytes() const {
+    return bricks_.size() * sizeof(Brick) + index_.size() * sizeof(std::int32_t);
+  }
+  std::size_t surfaceVoxels() const { return surface_voxels_; }
+
+  static constexpr std::size_t kMaxBricks = std::size_t{1} << 26;  // 256 MiB of index
+
+ private:
+  using Mask = std::array<std::uint64_t, 8>;
+  struct Brick {
+    Mask free{}, occupied{}, sure_free{}, sure_blocked{};
+  };
+  // One x-run of the stamp at row offset (dy, dz): sure-free cleared for |dx| <= free_half,
+  // sure-blocked set for |dx| <= blocked_half (none when blocked_half < 0).
+  struct StampRow {
+    int dy, dz, free_half, blocked_half;
+  };
+
+  std::int32_t brickIndex(int bx, int by, int bz) const;
+  Brick* brickAt(const Eigen::Vector3i& v);  // allocates
+  Mask nonBlocked(const Brick& b) const;
+  Mask nonBlockedAt(int bx, int by, int bz) const;  // a neighbour brick, possibly unallocated
+  void fillBox(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, bool occupied);
+  void buildStamp(const CollisionWorldParams& params, const Eigen::Vector3d& reach_m);
+  void stamp(const Eigen::Vector3i& v);
+  void applyRun(int x0, int x1, int y, int z, bool set_blocked);
+
+  double resolution_m_ = 0.0;
+  double inv_resolution_ = 0.0;
+  bool unknown_blocked_ = true;
+  Eigen::Vector3i origin_ = Eigen::Vector3i::Zero();  // voxel index of the region's first voxel
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();    // region size in bricks
+  std::vector<std::int32_t> index_;                   // brick number or -1, x fastest
+  std::vector<Brick> bricks_;
+  std::vector<StampRow> stamp_;
+  std::size_t surface_voxels_ = 0;
+};
+
+}  // namespace hero::maps
