@@ -1,0 +1,120 @@
+#include "planners/landing/attitude_landing.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hero::planners {
+namespace {
+
+void require(bool ok, const char* field, const char* expected, double value) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("AttitudeLandingParams.") + field + " must be " +
+                                expected + ", got " + std::to_string(value));
+  }
+}
+
+double seconds(TimeUs from_us, TimeUs to_us) {
+  return to_us > from_us ? static_cast<double>(to_us - from_us) * 1e-6 : 0.0;
+}
+
+// Horizontal speed (world axes) when the estimate says it is Good, else NaN.
+double goodHorizontalSpeed(const estimation::HeroState& s) {
+  if (!s.valid || !s.quality.vxy || !s.quality.att) return std::nan("");
+  if (!s.q_world_body.coeffs().allFinite() || std::abs(s.q_world_body.norm() - 1.0) > 1e-3 ||
+      !s.v_body.allFinite()) {
+    return std::nan("");
+  }
+  const Eigen::Vector3d v_world = s.q_world_body.normalized() * s.v_body;
+  return v_world.head<2>().norm();
+}
+
+}  // namespace
+
+const char* toString(LandingStatus status) {
+  switch (status) {
+    case LandingStatus::NotStarted:
+      return "NotStarted";
+    case LandingStatus::Landing:
+      return "Landing";
+    case LandingStatus::Landed:
+      return "Landed";
+    case LandingStatus::Failed:
+      return "Failed";
+  }
+  return "?";
+}
+
+const char* toString(AttitudeLanding::Phase phase) {
+  switch (phase) {
+    case AttitudeLanding::Phase::NotStarted:
+      return "NotStarted";
+    case AttitudeLanding::Phase::Braking:
+      return "Braking";
+    case AttitudeLanding::Phase::Descending:
+      return "Descending";
+    case AttitudeLanding::Phase::Done:
+      return "Done";
+  }
+  return "?";
+}
+
+void validate(const AttitudeLandingParams& p) {
+  require(std::isfinite(p.brake_speed_m_s) && p.brake_speed_m_s > 0.0, "brake_speed_m_s",
+          "finite and > 0", p.brake_speed_m_s);
+  require(std::isfinite(p.max_brake_s) && p.max_brake_s >= 0.0, "max_brake_s", "finite and >= 0",
+          p.max_brake_s);
+  require(std::isfinite(p.timeout_s) && p.timeout_s > 0.0, "timeout_s", "finite and > 0",
+          p.timeout_s);
+}
+
+AttitudeLanding::AttitudeLanding(AttitudeLandingParams params) : params_(params) {
+  validate(params_);
+}
+
+void AttitudeLanding::start(TimeUs now_us) {
+  phase_ = params_.max_brake_s > 0.0 ? Phase::Braking : Phase::Descending;
+  status_ = LandingStatus::Landing;
+  reason_ = "";
+  start_us_ = now_us;
+  phase_start_us_ = now_us;
+}
+
+controllers::ControlSetpoint AttitudeLanding::step(
+    const estimation::HeroState& state, TimeUs now_us,
+    const controllers::ControllerStatus& controller) {
+  if (phase_ == Phase::NotStarted) start(now_us);
+  if (phase_ == Phase::Braking) {
+    const double speed = goodHorizontalSpeed(state);
+    // Braking needs the velocity; without it (or once slow, or after max_brake_s) descend.
+    if (!std::isfinite(speed) || speed < params_.brake_speed_m_s ||
+        seconds(phase_start_us_, now_us) >= params_.max_brake_s) {
+      phase_ = Phase::Descending;
+      phase_start_us_ = now_us;
+    }
+  }
+  if (phase_ == Phase::Descending && status_ == LandingStatus::Landing) {
+    if (landedIn(controller, controllers::ControlMode::AttitudeLand)) {
+      phase_ = Phase::Done;
+      status_ = LandingStatus::Landed;
+    } else if (!state.valid || !state.quality.att) {
+      status_ = LandingStatus::Failed;
+      reason_ = "attitude Bad during the attitude landing: an open-loop landing is needed";
+    } else if (seconds(start_us_, now_us) >= params_.timeout_s) {
+      status_ = LandingStatus::Failed;
+      reason_ = "no touchdown within timeout_s";
+    }
+  }
+
+  controllers::ControlSetpoint sp;
+  if (phase_ == Phase::Braking) {
+    // Zero velocity in the heading frame, zero yaw rate: the Velocity mode's stop.
+    sp.mode = controllers::ControlMode::Velocity;
+  } else {
+    // Level (zero horizontal acceleration), no yaw rate; the controller flies the descent.
+    sp.mode = controllers::ControlMode::AttitudeLand;
+  }
+  return sp;
+}
+
+}  // namespace hero::planners

@@ -1,0 +1,57 @@
+#pragma once
+// The Attitude service's landing, as a small stateful profile the executive steps: when the
+// horizontal velocity is still Good it first brakes to a stop in Velocity mode (a descent flown
+// level keeps whatever horizontal speed it started with, and the drone would touch down sliding),
+// then it hands the descent to the controller's AttitudeLand mode (level, accelerometer-closed
+// descent speed, touchdown detection, spin-down: docs/controllers.md), which it does not
+// duplicate. Landed comes from the controller's status; Failed when the attitude group itself goes
+// Bad (an open-loop landing is then needed) or no touchdown came within timeout_s.
+//
+// Pure: time comes in as now_us, no clock, no allocation. Not thread-safe.
+#include "controllers/control_output.hpp"
+#include "controllers/control_setpoint.hpp"
+#include "estimation/hero_state.hpp"
+#include "estimation/time.hpp"
+#include "planners/landing/landing_status.hpp"
+
+namespace hero::planners {
+
+struct AttitudeLandingParams {
+  double brake_speed_m_s = 0.15;  // braking is over below this horizontal speed (> 0)
+  double max_brake_s = 3.0;       // and after this long at most (>= 0; 0: no braking)
+  double timeout_s = 60.0;        // no touchdown after this: Failed (> 0)
+};
+
+// Throws std::invalid_argument naming the field and the expected range.
+void validate(const AttitudeLandingParams& p);
+
+class AttitudeLanding {
+ public:
+  enum class Phase : std::uint8_t { NotStarted, Braking, Descending, Done };
+
+  explicit AttitudeLanding(AttitudeLandingParams params = {});
+
+  // Starts (or restarts) the profile at now_us.
+  void start(TimeUs now_us);
+  // One step: the setpoint to pass to FlightController::update at now_us. `controller` is the
+  // controller's status after its previous update. Before start() it starts at now_us.
+  controllers::ControlSetpoint step(const estimation::HeroState& state, TimeUs now_us,
+                                    const controllers::ControllerStatus& controller);
+
+  LandingStatus status() const { return status_; }
+  Phase phase() const { return phase_; }
+  // Why it failed ("" otherwise).
+  const char* reason() const { return reason_; }
+
+ private:
+  AttitudeLandingParams params_;
+  Phase phase_ = Phase::NotStarted;
+  LandingStatus status_ = LandingStatus::NotStarted;
+  const char* reason_ = "";
+  TimeUs start_us_ = 0;
+  TimeUs phase_start_us_ = 0;
+};
+
+const char* toString(AttitudeLanding::Phase phase);
+
+}  // namespace hero::planners
