@@ -1,0 +1,98 @@
+#pragma once
+// Global path planning for the Global mobility service: a collision-free polyline from the
+// vehicle's position to a goal through one collision-world snapshot, with OMPL in R^3
+// (docs/global_planner.md).
+//
+// Guarantees: a Solved plan's every segment is free by CollisionWorld::motionFree at
+// validity_resolution_m (re-checked after simplification, whatever the planner or the simplifier
+// did). Motions are checked in metres, never as a fraction of the space's extent, so a thin wall
+// is not stepped over at mine scale.
+//
+// Determinism: the default planner (RRTConnect + simplification) gives the same path for the same
+// world, start, goal and seed whenever it finishes inside its time budget: its sampler and the
+// simplifier draw from generators seeded per plan with `seed` (OMPL's process-wide seed is not
+// relied on; see the doc). InformedRRTstar and BITstar improve their path until the budget runs
+// out, so their result depends on the machine's speed.
+//
+// Time: plan() spends at most about time_budget_s of wall time (planning, then simplification in
+// what is left). This is the one place that reads a clock: planning is an anytime computation.
+//
+// Thread-safety: plan() is const and builds its own OMPL problem per call; concurrent calls are
+// safe. OMPL headers stay in global_planner.cpp.
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "maps/collision/collision_world.hpp"
+
+namespace hero::planners {
+
+enum class GlobalAlgorithm {
+  RRTConnect,       // bidirectional RRT, first solution, then simplified (the default: fast)
+  InformedRRTstar,  // asymptotically optimal in length, anytime within the budget
+  BITstar,          // batch informed trees, asymptotically optimal, anytime within the budget
+};
+
+struct GlobalPlannerParams {
+  GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
+  double time_budget_s = 0.5;          // wall time for planning + simplification, (0, 60]
+  double validity_resolution_m = 0.1;  // longest unchecked step along a motion, > 0
+  // Longest tree edge of the RRT family (RRTConnect, InformedRRTstar), > 0. A few tunnel widths:
+  // longer edges mostly end in rock at mine scale.
+  double range_m = 4.0;
+  bool simplify = true;         // reduceVertices + shortcutPath (RRTConnect; always re-checked)
+  bool smooth_bspline = false;  // also smoothBSpline (more vertices, rounder corners)
+  std::uint32_t seed = 1;       // per-plan sampler and simplifier seed
+};
+
+// Throws std::invalid_argument naming the field and the expected range.
+void validate(const GlobalPlannerParams& params);
+
+enum class PlanStatus {
+  Solved,
+  StartInvalid,  // not finite, outside the world's bounds, or in collision
+  GoalInvalid,   // ditto
+  NoPath,        // no path found within the time budget (none may exist)
+};
+
+std::string_view toString(PlanStatus status);
+
+struct GlobalPlan {
+  PlanStatus status = PlanStatus::NoPath;
+  std::string reason;                        // why, when not Solved
+  std::vector<Eigen::Vector3d> waypoints_m;  // start ... goal, world frame; empty unless Solved
+  // Heading for each waypoint: the direction of the segment leaving it (the last one keeps the
+  // previous segment's), radians in (-pi, pi]; a vertical segment keeps the yaw before it.
+  std::vector<double> yaw_rad;
+  double length_m = 0.0;
+  double planning_time_s = 0.0;  // wall time of the whole plan() call
+};
+
+class GlobalPlanner {
+ public:
+  // Throws std::invalid_argument for invalid params. Quietens OMPL's console (errors only).
+  explicit GlobalPlanner(const GlobalPlannerParams& params = {});
+
+  const GlobalPlannerParams& params() const { return params_; }
+
+  // Plans from start to goal in `world` (bounds: world.bounds()). Never throws for unreachable or
+  // invalid positions: the status says what happened.
+  GlobalPlan plan(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
+                  const Eigen::Vector3d& goal) const;
+
+  // For a navigator with a new snapshot: the first segment i >= from_index of the plan that is no
+  // longer free at this planner's validity resolution (replan then), or nullopt.
+  std::optional<std::size_t> firstInvalidSegment(const maps::CollisionWorld& world,
+                                                 const GlobalPlan& plan,
+                                                 std::size_t from_index) const;
+
+ private:
+  GlobalPlannerParams params_;
+};
+
+}  // namespace hero::planners
