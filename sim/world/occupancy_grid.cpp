@@ -148,6 +148,7 @@ OccupancyGrid::OccupancyGrid(const std::vector<MineShape>& shapes, const Eigen::
     }
   }
   buildFreeDistances();
+  buildStretches();
   buildFloorMap();
 }
 
@@ -328,6 +329,102 @@ void OccupancyGrid::buildFreeDistances() {
   }
 }
 
+void OccupancyGrid::buildStretches() {
+  // For every line of cells along an axis through a mixed brick: the window of the brick's 16 cells
+  // and kMaxStretch cells on either side (in the two neighbour bricks), with each cell's chessboard
+  // distance (rock and off the grid 0; in a free brick a lower bound, its reach plus one plus the
+  // cell's depth in the brick, capped at kMaxCellDistance, above any mixed cell's distance). A cell
+  // of distance k stretches by the cells of distance >= k next to it on both sides: up to the
+  // nearest smaller distance on each side, found for the whole line by one monotonic stack per
+  // side.
+  static_assert(kMaxStretch <= kBrickCells, "a window reaches one brick on either side");
+  constexpr int kWindow = kBrickCells + 2 * kMaxStretch;
+  constexpr int kFirst = kBrickCells - kMaxStretch;  // window start in the lower neighbour brick
+  const int nx = bricks_[0], ny = bricks_[1], nz = bricks_[2];
+  stretch_.assign(distance_.size(), 0);
+  int value[kWindow], stack[kWindow], up[kBrickCells], down[kBrickCells];
+  std::uint8_t best[kBrickCells * kBrickCells * kBrickCells];
+  for (int bz = 0; bz < nz; ++bz) {
+    for (int by = 0; by < ny; ++by) {
+      for (int bx = 0; bx < nx; ++bx) {
+        const std::int32_t state = brick_[(static_cast<std::size_t>(bz) * ny + by) * nx + bx];
+        if (state < 0) continue;
+        std::fill(best, best + 4096, std::uint8_t{0});
+        const int b[3] = {bx, by, bz};
+        for (int a = 0; a < 3; ++a) {
+          const int u = (a + 1) % 3, v = (a + 2) % 3;
+          std::int32_t neighbour[2];  // the bricks below and above along a
+          for (int side = 0; side < 2; ++side) {
+            int q[3] = {b[0], b[1], b[2]};
+            q[a] += side == 0 ? -1 : 1;
+            neighbour[side] =
+                q[a] < 0 || q[a] >= bricks_[a]
+                    ? kRock
+                    : brick_[(static_cast<std::size_t>(q[2]) * ny + q[1]) * nx + q[0]];
+          }
+          for (int lv = 0; lv < kBrickCells; ++lv) {
+            for (int lu = 0; lu < kBrickCells; ++lu) {
+              int l[3];
+              l[u] = lu;
+              l[v] = lv;
+              // Cells [begin, end) of brick q along a into value[at...].
+              const auto fill = [&](std::int32_t q, int begin, int end, int* at) {
+                if (q == kRock) {
+                  std::fill(at, at + (end - begin), 0);
+                } else if (q < kRock) {
+                  const int depth_uv =
+                      std::min({lu, kBrickCells - 1 - lu, lv, kBrickCells - 1 - lv});
+                  for (int i = begin; i < end; ++i) {
+                    const int depth = std::min({depth_uv, i, kBrickCells - 1 - i});
+                    at[i - begin] = std::min(kMaxCellDistance, kFree - q + 1 + depth);
+                  }
+                } else {
+                  const std::uint8_t* cells = &distance_[static_cast<std::size_t>(q) * 64];
+                  for (int i = begin; i < end; ++i) {
+                    l[a] = i;
+                    at[i - begin] = cells[cellIndex(l[0], l[1], l[2])];
+                  }
+                }
+              };
+              fill(state, 0, kBrickCells, value + kMaxStretch);
+              if (std::all_of(value + kMaxStretch, value + kMaxStretch + kBrickCells,
+                              [](int k) { return k == 0; })) {
+                continue;
+              }
+              fill(neighbour[0], kFirst, kBrickCells, value);
+              fill(neighbour[1], 0, kMaxStretch, value + kMaxStretch + kBrickCells);
+              // Cells with distance >= value[i] after i, and before it, within the window.
+              int top = 0;
+              for (int j = kWindow - 1; j >= kMaxStretch; --j) {
+                while (top > 0 && value[stack[top - 1]] >= value[j]) --top;
+                if (j < kMaxStretch + kBrickCells) {
+                  up[j - kMaxStretch] = (top > 0 ? stack[top - 1] : kWindow) - j - 1;
+                }
+                stack[top++] = j;
+              }
+              top = 0;
+              for (int j = 0; j < kMaxStretch + kBrickCells; ++j) {
+                while (top > 0 && value[stack[top - 1]] >= value[j]) --top;
+                if (j >= kMaxStretch)
+                  down[j - kMaxStretch] = j - (top > 0 ? stack[top - 1] : -1) - 1;
+                stack[top++] = j;
+              }
+              for (int i = 0; i < kBrickCells; ++i) {
+                if (value[kMaxStretch + i] == 0) continue;
+                const int e = std::min({up[i], down[i], kMaxStretch});
+                l[a] = i;
+                std::uint8_t& cell = best[cellIndex(l[0], l[1], l[2])];
+                if (e > (cell & 63)) cell = static_cast<std::uint8_t>(e | (a << 6));
+              }
+            }
+          }
+        }
+        std::copy(best, best + 4096, &stretch_[static_cast<std::size_t>(state) * 64]);
+      }
+    }
+  }
+}
+
 void OccupancyGrid::buildFloorMap() {
   constexpr int kColumnCells = kBrickCells * kBrickCells;
   floor_column_.assign(static_cast<std::size_t>(bricks_[0]) * bricks_[1], kRock);
@@ -382,7 +479,8 @@ Eigen::Vector3d OccupancyGrid::maxCorner() const {
 
 std::size_t OccupancyGrid::memoryBytes() const {
   return brick_.size() * sizeof(std::int32_t) + masks_.size() * sizeof(std::uint64_t) +
-         (floor_column_.size() + floor_cell_.size()) * sizeof(std::int32_t) + distance_.size();
+         (floor_column_.size() + floor_cell_.size()) * sizeof(std::int32_t) + distance_.size() +
+         stretch_.size();
 }
 
 bool OccupancyGrid::cellFree(int x, int y, int z) const {
@@ -458,9 +556,9 @@ inline bool OccupancyGrid::freeCube(const int c[3], int lo[3], int hi[3]) const 
   // a mixed brick with distance k is the centre of a free cube of 2k - 1 cells; a free brick is
   // free `reach` cells beyond it. distance_[0] stands in for the cell of a free brick.
   const bool mixed = state >= 0;
-  const int k = distance_[mixed ? static_cast<std::size_t>(state) * 64 +
-                                      cellIndex(c[0] & 15, c[1] & 15, c[2] & 15)
-                                : 0];
+  const std::size_t cell =
+      mixed ? static_cast<std::size_t>(state) * 64 + cellIndex(c[0] & 15, c[1] & 15, c[2] & 15) : 0;
+  const int k = distance_[cell];
   if (state == kRock || (mixed && k == 0)) return false;
   const int reach = mixed ? k - 1 : kFree - state;
   const int span = mixed ? 0 : kBrickCells - 1;
@@ -468,6 +566,11 @@ inline bool OccupancyGrid::freeCube(const int c[3], int lo[3], int hi[3]) const 
     lo[a] = (c[a] & ~span) - reach;
     hi[a] = (c[a] | span) + 1 + reach;
   }
+  // A mixed cell's cube, stretched along the cell's axis.
+  const int stretch = mixed ? stretch_[cell] : 0;
+  const int axis = stretch >> 6, e = stretch & 63;
+  lo[axis] -= e;
+  hi[axis] += e;
   return true;
 }
 
@@ -589,6 +692,35 @@ OccupancyGrid::ScanStart OccupancyGrid::scanStart(const Eigen::Vector3d& origin)
   return start;
 }
 
+// beginRay for a ray from a scan's origin that lies in the grid (start.in_grid): the same values
+// (t = 0 and the origin's cell for every direction; the same t_end), computed from the origin in
+// cell units once per scan.
+inline int OccupancyGrid::beginScanRay(const ScanStart& start, const double origin_cells[3],
+                                       const Eigen::Vector3d& direction, double t_max,
+                                       RayWalk& ray) const {
+  if (!direction.allFinite() || std::abs(direction.squaredNorm() - 1.0) > 1e-6) return kNoReturn;
+  ray.t = 0.0;
+  ray.t_end = t_max;
+  for (int a = 0; a < 3; ++a) {
+    const int cells = bricks_[a] * kBrickCells;
+    ray.o[a] = origin_cells[a];
+    ray.d[a] = direction[a];
+    ray.forward[a] = ray.d[a] >= 0.0;
+    if (ray.d[a] == 0.0) {
+      ray.inv_d[a] = std::numeric_limits<double>::infinity();
+      if (ray.o[a] >= cells) return kNoReturn;  // on the grid's upper face
+      continue;
+    }
+    ray.inv_d[a] = 1.0 / ray.d[a];
+    // The exit from the grid; the entry (t_lo) is at or before the origin.
+    const double t_hi = ((ray.forward[a] ? cells : 0.0) - ray.o[a]) * ray.inv_d[a];
+    ray.t_end = std::min(ray.t_end, t_hi);
+  }
+  if (ray.t > ray.t_end) return kNoReturn;
+  std::copy(start.cell, start.cell + 3, ray.c);
+  return kWalking;
+}
+
 void OccupancyGrid::castRays(const ScanStart& start, std::span<const Eigen::Vector3d> directions,
                              double max_range_m, std::span<float> ranges_m) const {
   // A step is a chain of dependent loads and arithmetic; walking several rays in turn lets the
@@ -602,11 +734,19 @@ void OccupancyGrid::castRays(const ScanStart& start, std::span<const Eigen::Vect
   const auto finish = [&](std::size_t i, int status, const RayWalk& ray) {
     ranges_m[i] = status == kHit ? static_cast<float>(ray.t * resolution_m_) : kNone;
   };
+  // From an origin in the grid, every ray starts in its cell at t = 0; beginScanRay does the rest
+  // of beginRay's work (the same arithmetic) without repeating the origin's part.
+  const bool in_grid = start.in_grid && max_range_m > 0.0;
+  const double inv_res = 1.0 / resolution_m_;
+  const double t_max = max_range_m * inv_res;
+  double origin_cells[3];
+  for (int a = 0; a < 3; ++a) origin_cells[a] = (start.origin[a] - min_m_[a]) * inv_res;
   const auto refill = [&](int l) {
     while (next < n) {
       const std::size_t i = next++;
       RayWalk& ray = lane[l];
-      int status = beginRay(start.origin, directions[i], max_range_m, ray);
+      int status = in_grid ? beginScanRay(start, origin_cells, directions[i], t_max, ray)
+                           : beginRay(start.origin, directions[i], max_range_m, ray);
       // A ray from the origin's cell leaves the scan's free box in one step (or hits at once).
       if (status == kWalking && start.in_grid && ray.t == 0.0 &&
           std::equal(ray.c, ray.c + 3, start.cell)) {

@@ -14,9 +14,10 @@ namespace hero::sim {
 
 // Cells of `resolution_m` classified free when their centre lies inside a free shape. Storage is
 // two-level: bricks of 16^3 cells are either uniform (all rock / all free, no storage) or hold 64
-// words, one 64-bit occupancy mask per 4^3 block, plus each cell's chessboard distance to rock.
-// Ray casting jumps, from the current cell, out of the free cube those distances (or a free
-// brick's reach) guarantee, and stops in the first rock cell. Everything outside the grid counts as
+// words, one 64-bit occupancy mask per 4^3 block, plus each cell's chessboard distance to rock and
+// how far the free cube that distance gives can be stretched along one axis. Ray casting jumps,
+// from the current cell, out of the free box those (or a free brick's reach) guarantee, and stops
+// in the first rock cell. Everything outside the grid counts as
 // open (no return); the builder surrounds the mine with rock so only the portal side leads out.
 // Immutable after construction; all queries are const and safe to call from several threads.
 class OccupancyGrid {
@@ -25,6 +26,8 @@ class OccupancyGrid {
   static constexpr int kBlockCells = 4;
   // Cap of the per-cell chessboard distances (cells); within a mixed brick they are at most 15.
   static constexpr int kMaxCellDistance = 16;
+  // Cap of the per-cell stretch of a free cube along its axis (cells on each side).
+  static constexpr int kMaxStretch = 15;
 
   // Builds the grid over [min_m, max_m] (min is snapped down to whole bricks, max up).
   OccupancyGrid(const std::vector<MineShape>& shapes, const Eigen::Vector3d& min_m,
@@ -82,6 +85,8 @@ class OccupancyGrid {
   static constexpr int kWalking = 0, kHit = 1, kNoReturn = 2;
   int beginRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range_m,
                RayWalk& ray) const;
+  int beginScanRay(const ScanStart& start, const double origin_cells[3],
+                   const Eigen::Vector3d& direction, double t_max, RayWalk& ray) const;
   int stepRay(RayWalk& ray) const;
   bool freeCube(const int c[3], int lo[3], int hi[3]) const;
   int leaveCube(RayWalk& ray, const int lo[3], const int hi[3]) const;
@@ -90,6 +95,7 @@ class OccupancyGrid {
   // 0 rock, 1 free; for cells with in-range indices.
   bool cellFree(int x, int y, int z) const;
   void buildFreeDistances();
+  void buildStretches();
   void buildFloorMap();
 
   Eigen::Vector3d min_m_;
@@ -104,6 +110,11 @@ class OccupancyGrid {
   // block, so one 4^3 block fills one cache line): each cell's chessboard distance to the nearest
   // rock cell, 0 for rock (at most 15 in a brick that holds rock).
   std::vector<std::uint8_t> distance_;
+  // Parallel to distance_: for a free cell of distance k, axis a (bits 6-7) and a stretch e (bits
+  // 0-5, at most kMaxStretch) such that the e cells on either side of it along a all have distances
+  // of at least k, so the box of the cubes of 2k - 1 cells around all of them is free. The axis is
+  // the one with the longest stretch (0 for rock cells and cells that cannot stretch).
+  std::vector<std::uint8_t> stretch_;
   // Floor map: per column of bricks, kRock when it holds no free cell, else the index of its 16 x
   // 16 entries in floor_cell_ (x fastest): the z index of the column's lowest free cell, or -1.
   std::vector<std::int32_t> floor_column_;

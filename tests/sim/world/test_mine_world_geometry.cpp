@@ -296,6 +296,121 @@ TEST(MineWorldGeometry, SkippingCastMatchesThePlainCellWalk) {
   }
 }
 
+// The plain cell walk again, but with castRay's arithmetic for the distance: a face at cell
+// coordinate f is crossed at t = (f - o) / d computed as (f - o) * (1 / d) in cell units, never
+// below the previous crossing. Whatever free boxes the skipping walk jumps through, it enters the
+// first rock cell through the same face, so its range must equal this one bit for bit.
+std::optional<double> exactCellWalk(const MineWorld& w, const Vector3d& origin, const Vector3d& d,
+                                    double max_range_m) {
+  const double res = w.grid().resolution();
+  const double inv_res = 1.0 / res;
+  double o[3], inv_d[3];
+  int c[3], cells[3];
+  double t = 0.0, t_end = max_range_m * inv_res;
+  for (int a = 0; a < 3; ++a) {
+    o[a] = (origin[a] - w.minCorner()[a]) * inv_res;
+    cells[a] = static_cast<int>(std::lround((w.maxCorner()[a] - w.minCorner()[a]) * inv_res));
+    c[a] = static_cast<int>(std::floor(o[a]));
+    inv_d[a] = d[a] == 0.0 ? std::numeric_limits<double>::infinity() : 1.0 / d[a];
+    if (d[a] != 0.0) t_end = std::min(t_end, ((d[a] >= 0.0 ? cells[a] : 0.0) - o[a]) * inv_d[a]);
+  }
+  for (;;) {
+    for (int a = 0; a < 3; ++a) {
+      if (c[a] < 0 || c[a] >= cells[a]) return std::nullopt;
+    }
+    const Vector3d centre = w.minCorner() + res * Vector3d(c[0] + 0.5, c[1] + 0.5, c[2] + 0.5);
+    if (!w.isFree(centre)) return t * res;
+    double t_face[3];
+    for (int a = 0; a < 3; ++a) t_face[a] = ((d[a] >= 0.0 ? c[a] + 1 : c[a]) - o[a]) * inv_d[a];
+    int axis = t_face[1] < t_face[0] ? 1 : 0;
+    axis = t_face[2] < t_face[axis] ? 2 : axis;
+    t = std::max(t, t_face[axis]);
+    if (t > t_end) return std::nullopt;
+    c[axis] += d[axis] >= 0.0 ? 1 : -1;
+  }
+}
+
+// Ranges are exact, not merely close: castRay and castRays (with the scan box and the free boxes
+// stretched along an axis) return the cell walk's distance to the bit, for random rays from places
+// all over both worlds and for the VLP-16 scan's beams in the adit.
+TEST(MineWorldGeometry, CastEqualsTheCellWalkBitForBit) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> jitter(-0.5, 0.5);
+  struct Place {
+    const char* world;
+    Vector3d origin;
+  };
+  const Place places[] = {
+      {"test_tunnel", {8.0, 0.3, 1.2}},       {"test_tunnel", {36.0, 3.4, 2.9}},
+      {"test_tunnel", {2.0, -1.5, 0.2}},      {"mine_entrance", {60.0, 2.5, 0.5}},
+      {"mine_entrance", {250.0, 0.0, -4.5}},  {"mine_entrance", {330.0, 152.0, -4.0}},
+      {"mine_entrance", {-20.0, 0.0, 2.0}},   {"mine_entrance", {180.0, 8.0, -2.0}},
+      {"mine_entrance", {120.0, 5.0, -1.0}},  {"mine_entrance", {20.0, 0.8, 1.0}},
+      {"mine_entrance", {285.0, 42.0, -4.5}}, {"mine_entrance", {280.0, -30.0, -4.5}}};
+  int compared = 0;
+  for (const Place& base : places) {
+    const MineWorld& w = world(base.world);
+    for (int shift = 0; shift < 2; ++shift) {
+      const Vector3d origin =
+          base.origin +
+          (shift == 0 ? Vector3d::Zero() : Vector3d(jitter(rng), jitter(rng), 0.3 * jitter(rng)));
+      ASSERT_TRUE(w.isFree(origin)) << base.world << " " << origin.transpose();
+      std::vector<Vector3d> directions;
+      for (int i = 0; i < 2000; ++i) {
+        directions.push_back(Vector3d(normal(rng), normal(rng), normal(rng)).normalized());
+      }
+      // Beams along the tunnel at LiDAR elevations: the long grazing rays the stretch is for.
+      for (int i = 0; i < 1000; ++i) {
+        const double azimuth = 0.6 * jitter(rng) + (i % 2 == 0 ? 0.0 : std::numbers::pi);
+        const double elevation = 0.5 * jitter(rng);
+        directions.push_back(Vector3d(std::cos(elevation) * std::cos(azimuth),
+                                      std::cos(elevation) * std::sin(azimuth),
+                                      std::sin(elevation)));
+      }
+      for (int a = 0; a < 3; ++a) {
+        directions.push_back(Vector3d::Unit(a));
+        directions.push_back(-Vector3d::Unit(a));
+      }
+      std::vector<float> batch(directions.size());
+      w.castRays(origin, directions, 100.0, batch);
+      for (std::size_t i = 0; i < directions.size(); ++i) {
+        const std::optional<double> expected = exactCellWalk(w, origin, directions[i], 100.0);
+        const std::optional<double> range = w.castRay(origin, directions[i], 100.0);
+        ASSERT_EQ(range.has_value(), expected.has_value()) << base.world << " ray " << i;
+        ASSERT_EQ(std::isnan(batch[i]), !expected.has_value()) << base.world << " ray " << i;
+        if (!expected) continue;
+        ASSERT_EQ(*range, *expected) << base.world << " ray " << i;
+        ASSERT_EQ(batch[i], static_cast<float>(*expected)) << base.world << " ray " << i;
+        ++compared;
+      }
+    }
+  }
+  // The adit scan's own beams (the BM_LidarScan pose: 0.1 m above (60, 2.5, 0.4), yaw 0.04).
+  const MineWorld& w = world("mine_entrance");
+  const Vector3d origin(60.0, 2.5, 0.5);
+  std::vector<Vector3d> beams;
+  for (int ring = 0; ring < 16; ++ring) {
+    const double el = (-15.0 + 2.0 * ring) * std::numbers::pi / 180.0;
+    for (int column = 0; column < 1800; ++column) {
+      const double az = 0.04 + 2.0 * std::numbers::pi * column / 1800.0;
+      beams.push_back(
+          Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)));
+    }
+  }
+  std::vector<float> scan(beams.size());
+  w.castRays(origin, beams, 100.0, scan);
+  for (std::size_t i = 0; i < beams.size(); ++i) {
+    const std::optional<double> expected = exactCellWalk(w, origin, beams[i], 100.0);
+    ASSERT_EQ(std::isnan(scan[i]), !expected.has_value()) << "beam " << i;
+    if (expected) {
+      ASSERT_EQ(scan[i], static_cast<float>(*expected)) << "beam " << i;
+    }
+    compared += expected.has_value();
+  }
+  EXPECT_GT(compared, 90000);
+}
+
 // The free box a scan's rays start in (castRays leaves it in one step): it holds the origin's
 // cell and every one of its cells is free, checked cell by cell.
 TEST(MineWorldGeometry, ScanStartBoxIsFree) {
