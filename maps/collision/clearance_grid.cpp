@@ -35,7 +35,9 @@ ClearanceGrid::ClearanceGrid(const octomap::OcTree& tree, const CollisionWorldPa
                              const AlignedBox& bounds, const Eigen::Vector3d& reach_m)
     : resolution_m_(tree.getResolution()),
       inv_resolution_(1.0 / tree.getResolution()),
-      unknown_blocked_(params.unknown_is_occupied) {
+      unknown_blocked_(params.unknown_is_occupied),
+      sphere_(params.vehicle.kind == VehicleShape::Kind::Sphere),
+      reach_m_(reach_m) {
   buildStamp(params, reach_m);
   // The region covers the bounds plus the stamp's reach and one voxel, so every blocked voxel that
   // can touch the vehicle at an in-bounds point, and the non-blocked voxel before it on the line
@@ -309,6 +311,62 @@ ClearanceGrid::Answer ClearanceGrid::classify(const Eigen::Vector3d& p) const {
   if (own_blocked || (b.sure_blocked[word] & bit) != 0) return Answer::Blocked;
   if ((b.sure_free[word] & bit) != 0) return Answer::Free;
   return Answer::Unsure;
+}
+
+bool ClearanceGrid::blockedRun(int x0, int x1, int y, int z, std::uint64_t& bits) const {
+  const int ly = y - origin_.y(), lz = z - origin_.z();
+  int lx = x0 - origin_.x();
+  const int lx_end = x1 - origin_.x();
+  if (x1 - x0 >= 64) return false;
+  if (ly < 0 || lz < 0 || lx < 0 || ly >= dims_.y() * kBrickEdge || lz >= dims_.z() * kBrickEdge ||
+      lx_end >= dims_.x() * kBrickEdge) {
+    return false;
+  }
+  const int by = ly >> kBrickShift, bz = lz >> kBrickShift;
+  const int shift = 8 * (ly & (kBrickEdge - 1));
+  const std::size_t word = static_cast<std::size_t>(lz & (kBrickEdge - 1));
+  bits = 0;
+  int out = 0;
+  while (lx <= lx_end) {
+    const int run_end = std::min(lx_end, lx | (kBrickEdge - 1));
+    const int a = lx & (kBrickEdge - 1), n = run_end - lx + 1;
+    const std::int32_t i = brickIndex(lx >> kBrickShift, by, bz);
+    std::uint64_t row;
+    if (i < 0) {
+      row = unknown_blocked_ ? 0xFF : 0;
+    } else {
+      const Brick& b = bricks_[static_cast<std::size_t>(i)];
+      row = ((unknown_blocked_ ? ~b.free[word] : b.occupied[word]) >> shift) & 0xFF;
+    }
+    bits |= ((row >> a) & ((std::uint64_t{1} << n) - 1)) << out;
+    out += n;
+    lx = run_end + 1;
+  }
+  return true;
+}
+
+ClearanceGrid::Answer ClearanceGrid::resolve(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3i v = voxelOf(p, inv_resolution_);
+  const double half = 0.5 * resolution_m_;
+  const double r2 = reach_m_.x() * reach_m_.x();
+  for (const StampRow& r : stamp_) {
+    const int y = v.y() + r.dy, z = v.z() + r.dz;
+    const int x0 = v.x() - r.free_half;
+    std::uint64_t bits = 0;
+    if (!blockedRun(x0, v.x() + r.free_half, y, z, bits)) return Answer::Unsure;
+    while (bits != 0) {
+      const int x = x0 + std::countr_zero(bits);
+      bits &= bits - 1;
+      const Eigen::Vector3d c = (Eigen::Vector3d(x, y, z).array() + 0.5) * resolution_m_;
+      const Eigen::Vector3d d = (p - c).cwiseAbs();
+      if (sphere_) {
+        if (((d.array() - half).cwiseMax(0.0)).matrix().squaredNorm() < r2) return Answer::Blocked;
+      } else if ((d.array() < reach_m_.array() + half).all()) {
+        return Answer::Blocked;
+      }
+    }
+  }
+  return Answer::Free;
 }
 
 }  // namespace hero::maps

@@ -42,6 +42,10 @@ class ClearanceGrid {
 
   // For a point inside the bounds.
   Answer classify(const Eigen::Vector3d& p) const;
+  // The exact answer from the grid's voxel masks for a point classify() left Unsure: the grown
+  // shape tested against every blocked voxel it can reach (the same voxels FCL and the unknown
+  // scan see). Unsure only when that reach leaves the grid's region.
+  Answer resolve(const Eigen::Vector3d& p) const;
 
   std::size_t bricks() const { return bricks_.size(); }
   std::size_t bytes() const {
@@ -71,9 +75,15 @@ class ClearanceGrid {
   void stamp(const Eigen::Vector3i& v);
   void applyRun(int x0, int x1, int y, int z, bool set_blocked);
 
+  // Blocked bits of row (y, z) for x in [x0, x1] (at most 64 voxels), bit i for x0 + i; false
+  // when the row leaves the region.
+  bool blockedRun(int x0, int x1, int y, int z, std::uint64_t& bits) const;
+
   double resolution_m_ = 0.0;
   double inv_resolution_ = 0.0;
   bool unknown_blocked_ = true;
+  bool sphere_ = true;
+  Eigen::Vector3d reach_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector3i origin_ = Eigen::Vector3i::Zero();  // voxel index of the region's first voxel
   Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();    // region size in bricks
   std::vector<std::int32_t> index_;                   // brick number or -1, x fastest

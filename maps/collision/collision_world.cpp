@@ -175,14 +175,9 @@ bool CollisionWorld::stateFreeExact(const Eigen::Vector3d& p) const {
 bool CollisionWorld::stateFree(const Eigen::Vector3d& p) const {
   if (!p.allFinite() || !inBounds(p)) return false;
   if (grid_) {
-    switch (grid_->classify(p)) {
-      case ClearanceGrid::Answer::Free:
-        return true;
-      case ClearanceGrid::Answer::Blocked:
-        return false;
-      case ClearanceGrid::Answer::Unsure:
-        break;
-    }
+    ClearanceGrid::Answer answer = grid_->classify(p);
+    if (answer == ClearanceGrid::Answer::Unsure) answer = grid_->resolve(p);
+    if (answer != ClearanceGrid::Answer::Unsure) return answer == ClearanceGrid::Answer::Free;
   }
   return stateFreeExact(p);
 }
