@@ -6,12 +6,23 @@
 #include "executive/domain/hero_blackboard_writer.hpp"
 #include "executive/domain/hero_entries.hpp"
 #include "executive/domain/hero_enums.hpp"
+#include "executive/domain/scripted_services.hpp"
 
 namespace hero::tree_app {
+
+namespace {
+
+bt::domain::ScriptedServices& scriptedServices() {
+  static bt::domain::ScriptedServices services;
+  return services;
+}
+
+}  // namespace
 
 bt::NodeRegistry missionRegistry() {
   bt::NodeRegistry r = bt::defaultRegistry();
   bt::domain::registerDomainNodes(r);
+  bt::domain::registerServiceNodes(r, scriptedServices().services());
   return r;
 }
 
@@ -24,6 +35,7 @@ bt::LoadOptions missionLoadOptions() {
   bt::LoadOptions o;
   o.enums = &enums;
   bt::domain::declareHeroEntries(o);
+  bt::domain::ScriptedServices::declareEntries(o);
   return o;
 }
 
@@ -38,7 +50,10 @@ bool addEntryOption(bt::LoadOptions& options, const std::string& key_colon_type)
   return true;
 }
 
-void deriveServicesBeforeTick(bt::testing::TesterOptions& options) {
+void attachExecutive(bt::testing::TesterOptions& options) {
+  options.after_load = [](bt::testing::TreeTester& t) {
+    scriptedServices().bind(t.tree().rootBlackboard());
+  };
   options.before_tick = [](bt::testing::TreeTester& t) {
     const auto good = [&](bt::domain::QualityField f) {
       const bt::Entry* e = t.entry(bt::domain::qualityKey(f));
@@ -50,7 +65,7 @@ void deriveServicesBeforeTick(bt::testing::TesterOptions& options) {
     q.vxy = good(bt::domain::QualityField::Vxy);
     q.vz = good(bt::domain::QualityField::Vz);
     q.att = good(bt::domain::QualityField::Att);
-    bt::domain::HeroBlackboardWriter(t.tree().rootBlackboard()).write(q);
+    bt::domain::HeroBlackboardWriter(t.tree().rootBlackboard()).write(q, t.clock().nowUs());
   };
 }
 

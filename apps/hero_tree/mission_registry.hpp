@@ -1,7 +1,9 @@
 #pragma once
-// What mission trees are loaded with in hero-tree: the default registry plus the HeRO domain
-// conditions (QualityGood, ServiceAvailable), the HeRO root blackboard entries and the service
-// enum names. The same for every subcommand, so `validate` accepts exactly what `test` loads.
+// What mission trees are loaded with in hero-tree: the default registry plus every HeRO domain
+// node (the conditions, and the service actions bound to the program's ScriptedServices, so
+// scenarios drive the real nodes against scripted services), the HeRO and svc_ root blackboard
+// entries and the service enum names. The same for every subcommand, so `validate` accepts
+// exactly what `test` loads.
 #include <string>
 
 #include "executive/bt/node_registry.hpp"
@@ -17,9 +19,10 @@ bt::LoadOptions missionLoadOptions();
 // Reads a --entry KEY:TYPE option (TYPE bool, int, double or string) into options.root_entries;
 // false when the text is not of that form.
 bool addEntryOption(bt::LoadOptions& options, const std::string& key_colon_type);
-// Before every tick, what the executive does outside the tree: the quality entries a scenario
-// wrote (quality_p ... quality_att; unset counts as Bad) become the service entries and
-// best_service, through the same HeroBlackboardWriter the executive uses.
-void deriveServicesBeforeTick(bt::testing::TesterOptions& options);
+// Wires a tester to the executive's side of a tree: after each load the scripted services bind to
+// the new tree; before every tick the quality entries a scenario wrote (quality_p ... quality_att;
+// unset counts as Bad) become the service entries, their since_us times and best_service, through
+// the same HeroBlackboardWriter the executive uses, at the tester's clock.
+void attachExecutive(bt::testing::TesterOptions& options);
 
 }  // namespace hero::tree_app

@@ -47,7 +47,7 @@ int runCommand(const std::vector<std::string>& args) {
   bt::testing::TesterOptions options;
   options.registry = missionRegistry();
   options.load = missionLoadOptions();
-  deriveServicesBeforeTick(options);
+  attachExecutive(options);
   options.fake_unknown_actions = true;
   std::vector<std::pair<std::string, std::string>> sets;
   for (std::size_t i = 0; i < args.size(); ++i) {

@@ -31,7 +31,7 @@ int testCommand(const std::vector<std::string>& args) {
   if (files.empty()) return usageError(usage);
   options.tester.registry = missionRegistry();
   options.tester.load = missionLoadOptions();
-  deriveServicesBeforeTick(options.tester);
+  attachExecutive(options.tester);
 
   int passed = 0;
   int failed = 0;

@@ -25,6 +25,13 @@ void NodeRegistry::add(NodeManifest manifest) {
   }
 }
 
+bool NodeRegistry::remove(std::string_view id) {
+  const auto it = manifests_.find(id);
+  if (it == manifests_.end()) return false;
+  manifests_.erase(it);
+  return true;
+}
+
 const NodeManifest* NodeRegistry::find(std::string_view id) const {
   const auto it = manifests_.find(id);
   return it == manifests_.end() ? nullptr : &it->second;

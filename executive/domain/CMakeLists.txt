@@ -6,8 +6,16 @@ add_library(hero_bt_domain
   hero_blackboard_writer.cpp
   hero_enums.cpp
   choice_port.cpp
+  service_watch.cpp
   quality_good.cpp
   service_available.cpp
+  service_lost_for.cpp
+  wait_for_quality.cpp
+  reinit_attempts_left.cpp
+  service_actions.cpp
+  request_reinit.cpp
+  service_conditions.cpp
+  scripted_services.cpp
   domain_nodes.cpp
 )
 hero_target_defaults(hero_bt_domain)

@@ -29,8 +29,9 @@ HeroBlackboardWriter::HeroBlackboardWriter(Blackboard& bb) {
     quality_[i] = heroEntry(bb, qualityKey(static_cast<QualityField>(i)), ValueType::Bool);
   }
   for (std::size_t i = 0; i < service_.size(); ++i) {
-    service_[i] =
-        heroEntry(bb, serviceKey(static_cast<mobility::MobilityService>(i)), ValueType::Bool);
+    const auto service = static_cast<mobility::MobilityService>(i);
+    service_[i] = heroEntry(bb, serviceKey(service), ValueType::Bool);
+    since_[i] = heroEntry(bb, serviceSinceKey(service), ValueType::Int);
   }
   best_service_ = heroEntry(bb, kBestServiceKey, ValueType::Int);
   valid_ = heroEntry(bb, kHeroValidKey, ValueType::Bool);
@@ -38,19 +39,24 @@ HeroBlackboardWriter::HeroBlackboardWriter(Blackboard& bb) {
   selected_stream_ = heroEntry(bb, kSelectedStreamKey, ValueType::Int);
 }
 
-void HeroBlackboardWriter::write(const estimation::QualityVector& quality) {
+void HeroBlackboardWriter::write(const estimation::QualityVector& quality, TimeUs now_us) {
   for (std::size_t i = 0; i < quality_.size(); ++i) {
     setBool(*quality_[i], isGood(quality, static_cast<QualityField>(i)));
   }
   const mobility::ServiceAvailability available = mobility::availableServices(quality);
   for (std::size_t i = 0; i < service_.size(); ++i) {
-    setBool(*service_[i], available.isAvailable(static_cast<mobility::MobilityService>(i)));
+    const bool now_available = available.isAvailable(static_cast<mobility::MobilityService>(i));
+    Entry& e = *service_[i];
+    if (!e.has_value || e.value.b != now_available || !since_[i]->has_value) {
+      setInt(*since_[i], now_us);
+    }
+    setBool(e, now_available);
   }
   setInt(*best_service_, static_cast<std::int64_t>(available.best));
 }
 
-void HeroBlackboardWriter::write(const estimation::HeroState& state) {
-  write(state.quality);
+void HeroBlackboardWriter::write(const estimation::HeroState& state, TimeUs now_us) {
+  write(state.quality, now_us);
   setBool(*valid_, state.valid);
   setInt(*stamp_us_, state.stamp_us);
   setInt(*selected_stream_, state.selected);

@@ -13,6 +13,9 @@ constexpr std::array<std::string_view, kQualityFieldCount> kQualityKeys{
 constexpr std::array<std::string_view, mobility::kMobilityServiceCount> kServiceKeys{
     "service_global", "service_local", "service_zhold", "service_attitude",
     "service_open_loop_land"};
+constexpr std::array<std::string_view, mobility::kMobilityServiceCount> kServiceSinceKeys{
+    "service_global_since_us", "service_local_since_us", "service_zhold_since_us",
+    "service_attitude_since_us", "service_open_loop_land_since_us"};
 
 void declare(LoadOptions& options, std::string_view key, ValueType type) {
   const auto [it, inserted] = options.root_entries.emplace(std::string(key), type);
@@ -48,9 +51,14 @@ std::string_view serviceKey(mobility::MobilityService s) {
   return kServiceKeys[static_cast<std::size_t>(s)];
 }
 
+std::string_view serviceSinceKey(mobility::MobilityService s) {
+  return kServiceSinceKeys[static_cast<std::size_t>(s)];
+}
+
 void declareHeroEntries(LoadOptions& options) {
   for (std::string_view key : kQualityKeys) declare(options, key, ValueType::Bool);
   for (std::string_view key : kServiceKeys) declare(options, key, ValueType::Bool);
+  for (std::string_view key : kServiceSinceKeys) declare(options, key, ValueType::Int);
   declare(options, kBestServiceKey, ValueType::Int);
   declare(options, kHeroValidKey, ValueType::Bool);
   declare(options, kHeroStampKey, ValueType::Int);

@@ -1,8 +1,9 @@
 #pragma once
 // The root blackboard entries through which HeRO's output reaches a tree: one Bool per quality
 // field (`quality_p` ... `quality_att`), one Bool per mobility service (`service_global` ...
-// `service_open_loop_land`), the best service as an Int (the MobilityService value, so scripts can
-// compare it with the names registerHeroEnums() provides), and three facts about the estimate
+// `service_open_loop_land`) with the time each last changed (`service_global_since_us` ...), the
+// best service as an Int (the MobilityService value, so scripts can compare it with the names
+// registerHeroEnums() provides), and three facts about the estimate
 // (`hero_valid`, `hero_stamp_us`, `hero_selected_stream`). The executive writes them once per tick
 // through a HeroBlackboardWriter; the domain conditions and scripts read them.
 //
@@ -34,6 +35,10 @@ std::string_view qualityKey(QualityField f);
 // "service_global", "service_local", "service_zhold", "service_attitude",
 // "service_open_loop_land" (Bool: the service is available).
 std::string_view serviceKey(mobility::MobilityService s);
+// "service_global_since_us" ... (Int, µs on the executive's clock): when the service's
+// availability took its current value, so nodes can ask how long a service has been available
+// (WaitForQuality, ServiceAvailable's hold) or lost (ServiceLostFor).
+std::string_view serviceSinceKey(mobility::MobilityService s);
 inline constexpr std::string_view kBestServiceKey = "best_service";  // Int (MobilityService)
 inline constexpr std::string_view kHeroValidKey = "hero_valid";      // Bool
 inline constexpr std::string_view kHeroStampKey = "hero_stamp_us";   // Int, µs

@@ -1,40 +1,27 @@
 #include "executive/domain/service_available.hpp"
 
-#include <array>
-#include <string_view>
-
-#include "executive/domain/choice_port.hpp"
-#include "executive/domain/hero_entries.hpp"
-#include "mobility_services/mobility_service.hpp"
+#include "executive/bt/nodes/port_value.hpp"
 
 namespace hero::bt::domain {
 
-namespace {
-
-// The services' names in enum order (mobility::toString is their one spelling).
-const std::array<std::string_view, mobility::kMobilityServiceCount>& serviceNames() {
-  static const auto names = [] {
-    std::array<std::string_view, mobility::kMobilityServiceCount> n{};
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      n[i] = mobility::toString(static_cast<mobility::MobilityService>(i));
-    }
-    return n;
-  }();
-  return names;
-}
-
-}  // namespace
-
 ServiceAvailable::ServiceAvailable(NodeConfig config)
     : ConditionNode(std::move(config)),
-      available_(heroEntry(blackboard(),
-                           serviceKey(static_cast<mobility::MobilityService>(
-                               choiceIndex(binding("service"), "service", serviceNames()))),
-                           ValueType::Bool)) {}
+      watch_(binding("service"), blackboard()),
+      hold_msec_(input<std::int64_t>("hold_msec")) {}
 
 PortList ServiceAvailable::ports() {
-  return {InputPort<std::string>(
-      "service", "the mobility service that must be available: " + choiceList(serviceNames()))};
+  return {
+      servicePort("the mobility service that must be available"),
+      InputPort<std::int64_t>(
+          "hold_msec", "milliseconds the service must have been available without a break", "0")};
+}
+
+void ServiceAvailable::finishBuild() {
+  detail::checkLiteral(hold_msec_, *this, "hold_msec", detail::kDurationRule);
+}
+
+bool ServiceAvailable::check() {
+  return watch_.availableFor(nowUs(), detail::durationUs(hold_msec_, *this, "hold_msec"));
 }
 
 }  // namespace hero::bt::domain

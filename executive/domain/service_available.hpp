@@ -1,9 +1,13 @@
 #pragma once
-// ServiceAvailable service="Global|Local|ZHold|Attitude|OpenLoopLand": SUCCESS while the quality
-// vector HeRO reports allows that mobility service (mobility_services' table), FAILURE while it
-// does not or before the executive has written it. The service picks the root entry
-// (`service_<name>`) at load time; a tick reads one bool.
+// ServiceAvailable service="Global|Local|ZHold|Attitude|OpenLoopLand" [hold_msec="N"]: SUCCESS
+// while the quality vector HeRO reports allows that mobility service (mobility_services' table) and
+// has allowed it continuously for at least hold_msec (default 0); FAILURE otherwise, and before the
+// executive has written it. The hold keeps a tree from switching back and forth when a quality
+// field flaps at its threshold: a service lost for one tick must prove itself again before a
+// branch that needs it is re-entered. The service picks the root entries at load time; a tick
+// reads two entries and the clock.
 #include "executive/bt/tree_node.hpp"
+#include "executive/domain/service_watch.hpp"
 
 namespace hero::bt::domain {
 
@@ -13,10 +17,12 @@ class ServiceAvailable final : public ConditionNode {
   static PortList ports();
 
  protected:
-  bool check() override { return available_->has_value && available_->value.b; }
+  bool check() override;
+  void finishBuild() override;
 
  private:
-  const Entry* available_;
+  ServiceWatch watch_;
+  Input<std::int64_t> hold_msec_;
 };
 
 }  // namespace hero::bt::domain

@@ -1,5 +1,8 @@
 #include "executive/bt/nodes/port_value.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include <stdexcept>
 #include <string>
 
@@ -27,6 +30,24 @@ void checkLiteral(const Input<std::int64_t>& in, const TreeNode& node, const cha
   if (!in.isLiteral() || rule.valid(*in.get(), children)) return;
   throw std::invalid_argument("node '" + node.path() + "' (" + node.id() + "): port '" + port +
                               "' = " + std::to_string(*in.get()) + " must be " + rule.expected);
+}
+
+double checked(const Input<double>& in, const TreeNode& node, const char* port,
+               const DoubleRule& rule) {
+  const double v = required(in, node, port);
+  if (!std::isfinite(v) || !rule.valid(v)) throwBadPort(node, port, rule.expected);
+  return v;
+}
+
+void checkLiteral(const Input<double>& in, const TreeNode& node, const char* port,
+                  const DoubleRule& rule) {
+  if (!in.isLiteral()) return;
+  const double v = *in.get();
+  if (std::isfinite(v) && rule.valid(v)) return;
+  std::ostringstream text;
+  text << v;
+  throw std::invalid_argument("node '" + node.path() + "' (" + node.id() + "): port '" + port +
+                              "' = " + text.str() + " must be " + rule.expected);
 }
 
 void throwIdleChild(const TreeNode& parent) {

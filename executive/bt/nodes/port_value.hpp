@@ -30,6 +30,17 @@ std::int64_t checked(const Input<std::int64_t>& in, const TreeNode& node, const 
 void checkLiteral(const Input<std::int64_t>& in, const TreeNode& node, const char* port,
                   const IntRule& rule, std::size_t children = 0);
 
+// The same for a floating-point port (the domain nodes' heights and speeds). Non-finite values are
+// refused before `valid` is asked.
+struct DoubleRule {
+  bool (*valid)(double value);
+  const char* expected;  // "above 0 m/s"
+};
+double checked(const Input<double>& in, const TreeNode& node, const char* port,
+               const DoubleRule& rule);
+void checkLiteral(const Input<double>& in, const TreeNode& node, const char* port,
+                  const DoubleRule& rule);
+
 // The longest duration a time port (msec, delay_msec) accepts: 1e12 ms, about 31.7 years, so that
 // now + duration never overflows the microsecond clock.
 inline constexpr std::int64_t kMaxDurationMsec = 1'000'000'000'000;

@@ -1,5 +1,7 @@
 #include "executive/bt/testing/scenario.hpp"
 
+#include "executive/bt/tick_error.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -329,7 +331,11 @@ class Runner {
         t.advance(s.advance_ms);
         return std::nullopt;
       case Step::Kind::Tick:
-        t.tick(s.ticks);
+        try {
+          t.tick(s.ticks);
+        } catch (const TickError& e) {  // data written while the tree ran: this scenario fails
+          return at(s.line) + "tick " + std::to_string(t.tickCount()) + ": " + e.what();
+        }
         return std::nullopt;
       case Step::Kind::Fake:
         for (const auto& [key, b] : s.fakes) {

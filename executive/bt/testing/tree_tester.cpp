@@ -87,6 +87,15 @@ TreeTester TreeTester::build(const XmlSources& sources, TesterOptions options,
       addFakeAction(*t.registry_, u.id, inferredPorts(u), options.unknown_behaviour);
     }
   }
+  // A key naming a registered action type fakes that type too, with the real node's ports, so a
+  // tree built for the real services can have one of them faked.
+  for (const auto& [key, behaviour] : options.fakes) {
+    const NodeManifest* m = t.registry_->find(key);
+    if (m == nullptr || m->kind != NodeKind::Action) continue;
+    PortList ports = m->ports;
+    t.registry_->remove(key);
+    addFakeAction(*t.registry_, key, std::move(ports), options.unknown_behaviour);
+  }
   t.clock_ = std::make_unique<ManualClock>(options.start_us);
   t.tree_ = load(*t.registry_, *t.clock_, options.load);
   t.trace_ = std::make_unique<TraceRecorder>(*t.tree_);
@@ -118,6 +127,7 @@ TreeTester TreeTester::build(const XmlSources& sources, TesterOptions options,
                                   "' names no fake action of the tree (by id, name or path)");
   }
   t.before_tick_ = std::move(options.before_tick);
+  if (options.after_load) options.after_load(t);
   return t;
 }
 

@@ -44,13 +44,16 @@ struct TesterOptions {
   FakeBehaviour unknown_behaviour = FakeBehaviour::running();
   // Behaviours for fake instances after loading, keyed by node path, instance name or type id
   // (the most specific wins: path, then name, then id). A key that is an unknown action type is
-  // faked even without fake_unknown_actions. A key matching no fake node is an error.
+  // faked even without fake_unknown_actions; a key that is a registered action type replaces that
+  // type by a fake with the same ports. A key matching no fake node is an error.
   std::map<std::string, FakeBehaviour> fakes;
   LoadOptions load;
   TimeUs start_us = 0;
   // Runs before every tick: what the executive would do each tick outside the tree (e.g. derive
   // the available services from the quality entries a test wrote).
   std::function<void(TreeTester&)> before_tick;
+  // Runs once when the tree is loaded (e.g. bind test doubles to the new tree's blackboard).
+  std::function<void(TreeTester&)> after_load;
 };
 
 class TreeTester {

@@ -20,14 +20,14 @@ TEST_F(DomainTreeTest, WritingAndTickingThroughRowChangesDoesNotAllocate) {
   const estimation::QualityVector rows[] = {kRow1, kRow2, kRow4, kImuFailed};
   for (const auto& q : rows) {  // warm up
     state.quality = q;
-    writer.write(state);
+    writer.write(state, 0);
     ASSERT_EQ(tree->tickOnce(), NodeStatus::Running);
   }
   const long before = hero::test::allocationCount();
   for (int i = 0; i < 100; ++i) {
     state.stamp_us += 20'000;
     state.quality = rows[i % 4];
-    writer.write(state);
+    writer.write(state, 0);
     ASSERT_EQ(tree->tickOnce(), NodeStatus::Running);
   }
   EXPECT_EQ(hero::test::allocationCount() - before, 0);

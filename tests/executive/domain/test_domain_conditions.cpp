@@ -54,7 +54,7 @@ class ConditionTable : public DomainTreeTest {
                                          const estimation::QualityVector& q) {
     std::vector<NodeStatus> out;
     for (Probe& p : probes) {
-      p.writer->write(q);
+      p.writer->write(q, 0);
       out.push_back(p.tree->tickOnce());
     }
     return out;
@@ -107,8 +107,8 @@ TEST_F(DomainTreeTest, ConditionsFailUntilHeroHasWrittenTheEntries) {
   auto service_tree = load(R"(<ServiceAvailable service="OpenLoopLand"/>)");
   EXPECT_EQ(quality_tree->tickOnce(), kFailure);
   EXPECT_EQ(service_tree->tickOnce(), kFailure);
-  HeroBlackboardWriter(quality_tree->rootBlackboard()).write(kRow1);
-  HeroBlackboardWriter(service_tree->rootBlackboard()).write(kRow1);
+  HeroBlackboardWriter(quality_tree->rootBlackboard()).write(kRow1, 0);
+  HeroBlackboardWriter(service_tree->rootBlackboard()).write(kRow1, 0);
   EXPECT_EQ(quality_tree->tickOnce(), kSuccess);
   EXPECT_EQ(service_tree->tickOnce(), kSuccess);
 }
@@ -122,9 +122,9 @@ TEST_F(DomainTreeTest, ConditionsInsideASubTreeReadTheRootEntriesWithoutRemappin
 </root>)";
   auto tree = loadTreeFromText(xml, "t.xml", registry, clock, options);
   HeroBlackboardWriter writer(tree->rootBlackboard());
-  writer.write(kRow1);
+  writer.write(kRow1, 0);
   EXPECT_EQ(tree->tickOnce(), kSuccess);
-  writer.write(kRow2);
+  writer.write(kRow2, 0);
   EXPECT_EQ(tree->tickOnce(), kFailure);
 }
 
@@ -174,9 +174,11 @@ TEST(DomainNodes, AreRegisteredAsConditionsWithDocumentedPorts) {
   EXPECT_EQ(q->kind, NodeKind::Condition);
   EXPECT_EQ(s->kind, NodeKind::Condition);
   ASSERT_EQ(q->ports.size(), 1U);
-  ASSERT_EQ(s->ports.size(), 1U);
+  ASSERT_EQ(s->ports.size(), 2U);
   EXPECT_EQ(q->ports[0].name, "field");
   EXPECT_EQ(s->ports[0].name, "service");
+  EXPECT_EQ(s->ports[1].name, "hold_msec");
+  EXPECT_EQ(s->ports[1].default_value, "0");
   EXPECT_FALSE(q->ports[0].default_value.has_value());
   EXPECT_THAT(q->ports[0].description, HasSubstr("p, gpz, vxy, vz or att"));
   EXPECT_THAT(s->ports[0].description, HasSubstr("Global, Local, ZHold, Attitude or OpenLoopLand"));

@@ -22,6 +22,11 @@ TEST(HeroEntries, DeclaresEveryKeyTheExecutiveWritesWithItsType) {
       {"service_attitude", ValueType::Bool}, {"service_open_loop_land", ValueType::Bool},
       {"best_service", ValueType::Int},      {"hero_valid", ValueType::Bool},
       {"hero_stamp_us", ValueType::Int},     {"hero_selected_stream", ValueType::Int},
+      {"service_global_since_us", ValueType::Int},
+      {"service_local_since_us", ValueType::Int},
+      {"service_zhold_since_us", ValueType::Int},
+      {"service_attitude_since_us", ValueType::Int},
+      {"service_open_loop_land_since_us", ValueType::Int},
   };
   EXPECT_EQ(options.root_entries, expected);
 }
@@ -94,31 +99,31 @@ TEST(HeroBlackboardWriter, WritesTheQualityVectorAndTheServicesOfEachTableRow) {
   Blackboard bb;
   HeroBlackboardWriter writer(bb);
 
-  writer.write(kRow1);
+  writer.write(kRow1, 0);
   EXPECT_TRUE(boolAt(bb, "quality_p"));
   EXPECT_TRUE(boolAt(bb, "quality_att"));
   expectServices(bb, {true, true, true, true, true, MobilityService::Global});
 
-  writer.write(kRow2);
+  writer.write(kRow2, 0);
   EXPECT_FALSE(boolAt(bb, "quality_p"));
   EXPECT_TRUE(boolAt(bb, "quality_gpz"));
   expectServices(bb, {false, true, true, true, true, MobilityService::Local});
 
-  writer.write(kRow3);
+  writer.write(kRow3, 0);
   EXPECT_FALSE(boolAt(bb, "quality_gpz"));
   expectServices(bb, {false, true, false, true, true, MobilityService::Local});
 
-  writer.write(kRow4);
+  writer.write(kRow4, 0);
   EXPECT_FALSE(boolAt(bb, "quality_vxy"));
   EXPECT_TRUE(boolAt(bb, "quality_vz"));
   expectServices(bb, {false, false, true, true, true, MobilityService::ZHold});
 
-  writer.write(kRow5);
+  writer.write(kRow5, 0);
   EXPECT_FALSE(boolAt(bb, "quality_vz"));
   EXPECT_TRUE(boolAt(bb, "quality_att"));
   expectServices(bb, {false, false, false, true, true, MobilityService::Attitude});
 
-  writer.write(kImuFailed);
+  writer.write(kImuFailed, 0);
   EXPECT_TRUE(boolAt(bb, "quality_p"));
   EXPECT_FALSE(boolAt(bb, "quality_att"));
   expectServices(bb, {false, false, false, false, true, MobilityService::OpenLoopLand});
@@ -132,7 +137,7 @@ TEST(HeroBlackboardWriter, WritesTheStateFactsWithTheQuality) {
   state.valid = true;
   state.selected = 2;
   state.quality = kRow2;
-  writer.write(state);
+  writer.write(state, 0);
   EXPECT_TRUE(boolAt(bb, "hero_valid"));
   EXPECT_EQ(intAt(bb, "hero_stamp_us"), 1'234'567);
   EXPECT_EQ(intAt(bb, "hero_selected_stream"), 2);
@@ -140,7 +145,7 @@ TEST(HeroBlackboardWriter, WritesTheStateFactsWithTheQuality) {
   expectServices(bb, {false, true, true, true, true, MobilityService::Local});
 
   state = estimation::HeroState{};  // before the first selection
-  writer.write(state);
+  writer.write(state, 0);
   EXPECT_FALSE(boolAt(bb, "hero_valid"));
   EXPECT_EQ(intAt(bb, "hero_selected_stream"), -1);
   expectServices(bb, {false, false, false, false, true, MobilityService::OpenLoopLand});
@@ -149,9 +154,9 @@ TEST(HeroBlackboardWriter, WritesTheStateFactsWithTheQuality) {
 TEST(HeroBlackboardWriter, EveryWriteBumpsTheEntrySequence) {
   Blackboard bb;
   HeroBlackboardWriter writer(bb);
-  writer.write(kRow1);
+  writer.write(kRow1, 0);
   const std::uint64_t first = bb.get("quality_p")->sequence;
-  writer.write(kRow1);
+  writer.write(kRow1, 0);
   EXPECT_EQ(bb.get("quality_p")->sequence, first + 1);
 }
 
@@ -159,7 +164,7 @@ TEST(HeroBlackboardWriter, WritesTheRootBlackboardWhenGivenAChild) {
   Blackboard root;
   Blackboard child(&root);
   HeroBlackboardWriter writer(child);
-  writer.write(kRow4);
+  writer.write(kRow4, 0);
   expectServices(root, {false, false, true, true, true, MobilityService::ZHold});
   EXPECT_EQ(child.get("best_service"), nullptr);
 }

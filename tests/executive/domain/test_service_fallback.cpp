@@ -36,7 +36,7 @@ class ServiceFallback : public DomainTreeTest {
         land_open_loop(actionOf(*tree, "LandOpenLoop")) {}
 
   NodeStatus step(const estimation::QualityVector& q) {
-    writer.write(q);
+    writer.write(q, 0);
     clock.advance(20'000);
     return tree->tickOnce();
   }
@@ -112,9 +112,9 @@ TEST_F(DomainTreeTest, APlainSequenceDoesNotNoticeTheServiceIsLost) {
   <Sequence><ServiceAvailable service="Local"/><Hover/></Sequence>
 </ReactiveFallback>)");
   HeroBlackboardWriter writer(tree->rootBlackboard());
-  writer.write(kRow1);
+  writer.write(kRow1, 0);
   EXPECT_EQ(tree->tickOnce(), kRunning);
-  writer.write(kRow2);
+  writer.write(kRow2, 0);
   EXPECT_EQ(tree->tickOnce(), kRunning);
   EXPECT_EQ(actionOf(*tree, "Explore").status(), kRunning);
   EXPECT_EQ(actionOf(*tree, "Hover").started, 0);
@@ -132,8 +132,8 @@ TEST_F(DomainTreeTest, ScriptsCompareBestServiceWithTheServiceNames) {
       {kImuFailed, {kFailure, kFailure}},
   };
   for (const auto& [q, expected] : rows) {
-    global_writer.write(q);
-    local_writer.write(q);
+    global_writer.write(q, 0);
+    local_writer.write(q, 0);
     EXPECT_EQ(is_global->tickOnce(), expected.first);
     EXPECT_EQ(at_least_local->tickOnce(), expected.second);
   }
@@ -143,9 +143,9 @@ TEST_F(DomainTreeTest, ScriptsSeeTheQualityEntriesAsBooleans) {
   auto tree = load(
       R"(<ScriptCondition code="!quality_p &amp;&amp; quality_vxy &amp;&amp; service_local"/>)");
   HeroBlackboardWriter writer(tree->rootBlackboard());
-  writer.write(kRow2);
+  writer.write(kRow2, 0);
   EXPECT_EQ(tree->tickOnce(), kSuccess);
-  writer.write(kRow1);
+  writer.write(kRow1, 0);
   EXPECT_EQ(tree->tickOnce(), kFailure);
 }
 

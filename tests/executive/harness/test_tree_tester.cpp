@@ -102,6 +102,26 @@ TEST(TreeTester, UnknownActionsAreErrorsUnlessFaked) {
   EXPECT_THROW(TreeTester::fromText(kTree, o), std::invalid_argument);
 }
 
+TEST(TreeTester, AFakeKeyedByARegisteredActionTypeReplacesItWithItsPorts) {
+  // Sleep is a real, registered action; faked by id it keeps its typed `msec` port.
+  TesterOptions o;
+  o.fakes["Sleep"] = FakeBehaviour::succeedAfter(1);
+  TreeTester t = TreeTester::fromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Sleep msec="100000"/></BehaviorTree></root>)",
+      o);
+  const NodeManifest* m = t.registry().find("Sleep");
+  ASSERT_NE(m, nullptr);
+  ASSERT_EQ(m->ports.size(), 1u);
+  EXPECT_EQ(m->ports[0].type, ValueType::Int);
+  EXPECT_EQ(t.tick(), NodeStatus::Running);
+  EXPECT_EQ(t.tick(), NodeStatus::Success);  // the fake's behaviour, not 100 s of sleep
+  int loads = 0;
+  o.after_load = [&loads](TreeTester&) { ++loads; };
+  TreeTester::fromText(
+      R"(<root BTCPP_format="4"><BehaviorTree ID="T"><Sleep msec="1"/></BehaviorTree></root>)", o);
+  EXPECT_EQ(loads, 1);
+}
+
 TEST(TreeTester, InferredPortsAcceptTheXmlAttributes) {
   TesterOptions o;
   o.fake_unknown_actions = true;

@@ -1,0 +1,487 @@
+# Every row of the quality -> service table entered from every other row, in flight, in
+# trees/mine_exploration.xml (30 ordered pairs). Each scenario takes off, explores, enters row A,
+# then row B on the next tick (no time passes, so the 3 s dead-reckoning window never expires).
+# What to expect, from the tree's rules:
+# - IMU bad -> OpenLoopLand from anywhere; row 5 -> AttitudeLand; once a landing has begun it is
+#   finished (AttitudeLand, or OpenLoopLand while the IMU stays bad), whatever comes back.
+# - Down-grades are immediate; up-grades need the better service to have held for
+#   reentry_hold_msec (1 s): from row 4 (ZHold), Local coming back is not used while ZHold still
+#   holds; back to row 1 from a degraded row the tree keeps its degraded service, then explores
+#   after 1 s.
+# Run: build/bin/hero-tree test trees/tests/mine_exploration_rows.yaml
+tree: ../mine_exploration.xml
+scenarios:
+  - name: row 1 then row 2
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+  - name: row 1 then row 3
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+  - name: row 1 then row 4
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+  - name: row 1 then row 5
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 1 then IMU bad
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+  - name: row 2 then row 1
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - advance_ms: 1000
+      - tick
+      - expect: {running_only: [ExploreGlobal], blackboard: {svc_global_command: explore}}
+  - name: row 2 then row 3
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+  - name: row 2 then row 4
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+  - name: row 2 then row 5
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 2 then IMU bad
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+  - name: row 3 then row 1
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - advance_ms: 1000
+      - tick
+      - expect: {running_only: [ExploreGlobal], blackboard: {svc_global_command: explore}}
+  - name: row 3 then row 2
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+  - name: row 3 then row 4
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+  - name: row 3 then row 5
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 3 then IMU bad
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+  - name: row 4 then row 1
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+      - advance_ms: 1000
+      - tick
+      - expect: {running_only: [ExploreGlobal], blackboard: {svc_global_command: explore}}
+  - name: row 4 then row 2
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+  - name: row 4 then row 3
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [WallFollow]}
+  - name: row 4 then row 5
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 4 then IMU bad
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AltitudeHold]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+  - name: row 5 then row 1
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 5 then row 2
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 5 then row 3
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 5 then row 4
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: row 5 then IMU bad
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+  - name: IMU bad then row 1
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: IMU bad then row 2
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: IMU bad then row 3
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: true, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: IMU bad then row 4
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+      - set: {quality_p: false, quality_gpz: true, quality_vxy: false, quality_vz: true, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
+  - name: IMU bad then row 5
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - expect: {running_only: [Takeoff]}
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - expect: {running_only: [ExploreGlobal]}
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: false}
+      - tick
+      - expect: {running_only: [OpenLoopLand]}
+      - set: {quality_p: false, quality_gpz: false, quality_vxy: false, quality_vz: false, quality_att: true}
+      - tick
+      - expect: {running_only: [AttitudeLand]}
