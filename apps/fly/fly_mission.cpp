@@ -30,6 +30,8 @@ constexpr TypeName kTypes[] = {
     {SegmentType::AttitudeLand, "attitude_land"},
     {SegmentType::OpenLoopLand, "open_loop_land"},
     {SegmentType::Wait, "wait"},
+    {SegmentType::WallFollow, "wall_follow"},
+    {SegmentType::LocalHover, "local_hover"},
 };
 
 Segment parseSegment(Reader& r, std::size_t index) {
@@ -95,9 +97,34 @@ Segment parseSegment(Reader& r, std::size_t index) {
       r.number("yaw_rate_deg_s", yaw_deg, -180.0, 180.0);
       s.yaw_rate_rad_s = yaw_deg * kDeg;
       break;
+    case SegmentType::WallFollow: {
+      r.number("duration_s", s.duration_s, 0.0, 3600.0);
+      r.number("distance_m", s.distance_m, 0.0, 1e5);
+      if (s.duration_s <= 0.0 && s.distance_m <= 0.0) {
+        r.fail(r.node(), "wall_follow needs duration_s or distance_m (> 0)");
+      }
+      r.number("speed_m_s", s.speed_m_s, 0.05, 5.0);
+      const std::string mode = r.text("mode", false);
+      if (mode == "left") {
+        s.wall_mode = planners::WallMode::Left;
+      } else if (mode == "right") {
+        s.wall_mode = planners::WallMode::Right;
+      } else if (!mode.empty() && mode != "centre") {
+        r.failKey(r.get("mode"), "mode", "expected centre, left or right, got '" + mode + "'");
+      }
+      r.number("wall_distance_m", s.wall_distance_m, 0.3, 20.0);
+      r.number("stop_distance_m", s.stop_distance_m, 0.5, 20.0);
+      if (r.get("height_m")) {
+        double h = 0.0;
+        r.number("height_m", h, 0.2, 100.0);
+        s.hold_height_m = h;
+      }
+      break;
+    }
     case SegmentType::AttitudeLand:
     case SegmentType::OpenLoopLand:
     case SegmentType::Wait:
+    case SegmentType::LocalHover:
       break;
   }
   return s;
@@ -122,7 +149,8 @@ const char* toString(SegmentType type) {
 
 bool isTimed(SegmentType type) {
   return type == SegmentType::Hover || type == SegmentType::Velocity ||
-         type == SegmentType::AltitudeHold || type == SegmentType::Wait;
+         type == SegmentType::AltitudeHold || type == SegmentType::Wait ||
+         type == SegmentType::LocalHover;
 }
 
 FlyMission parseFlyMission(const std::string& yaml_text, const std::string& file) {

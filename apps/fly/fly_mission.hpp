@@ -16,6 +16,7 @@
 
 #include "controllers/controller_params.hpp"
 #include "estimation/stream_config.hpp"
+#include "planners/local/wall_follower.hpp"
 #include "sim/environment/environment.hpp"
 #include "sim/odometry/emulated_stream.hpp"
 #include "sim/sensors/imu_model.hpp"
@@ -38,10 +39,14 @@ enum class SegmentType {
   AttitudeLand,
   OpenLoopLand,
   Wait,  // motors off for duration_s: on the floor, e.g. while dust settles and streams re-init
+  // The Local service, no position used: follow the tunnel on the simulated LiDAR's corridor
+  // estimate (planners::WallFollower), and hover in place at zero velocity.
+  WallFollow,
+  LocalHover,
 };
 const char* toString(SegmentType type);
-// Hover, Velocity, AltitudeHold and Wait run for a duration; the others until their goal or a
-// timeout.
+// Hover, Velocity, AltitudeHold, Wait and LocalHover run for a duration; the others until their
+// goal or a timeout (WallFollow: a duration or a distance, or a stop, see Segment).
 bool isTimed(SegmentType type);
 
 // One step of the scripted flight. A segment ends when its goal is met (take-off height reached,
@@ -51,18 +56,27 @@ struct Segment {
   SegmentType type = SegmentType::Hover;
   std::string label;        // "3 waypoints" (index and type), for reports
   int line = 0;             // in the mission file
-  double duration_s = 0.0;  // Hover, Velocity, AltitudeHold, Wait: how long
-  double timeout_s = 30.0;  // Takeoff, Waypoints, landings: give up after
+  double duration_s = 0.0;  // Hover, Velocity, AltitudeHold, Wait, LocalHover: how long
+  double timeout_s = 30.0;  // Takeoff, Waypoints, landings, WallFollow without duration: give up
   double height_m = 1.5;    // Takeoff, AltitudeHold: above the floor (range finder) or mission z
   double climb_rate_m_s = 0.0;  // Takeoff: 0 = the controller's default
   // Hover: where (mission frame); absent = where the estimate is when the segment starts.
   std::optional<Eigen::Vector3d> position_m;
   std::vector<Eigen::Vector3d> points_m;  // Waypoints, mission frame
-  double speed_m_s = 1.0;                 // Waypoints: cruise speed between points
+  double speed_m_s = 1.0;                 // Waypoints, WallFollow: cruise speed
   double tolerance_m = 0.3;               // Waypoints: a point is reached within this distance
   Eigen::Vector3d velocity_m_s = Eigen::Vector3d::Zero();  // Velocity: heading frame
   double yaw_rate_rad_s = 0.0;                             // Velocity, AltitudeHold
   std::optional<double> yaw_rad;  // Hover, Waypoints: heading; absent = the current one
+  // WallFollow: ends after duration_s (> 0), or distance_m (> 0) flown (on the estimated velocity:
+  // no position in Local), or when stopped by an obstacle or a dead end for 1 s; at least one of
+  // duration_s and distance_m is given. It holds hold_height_m above the floor when given and the
+  // estimate has a height.
+  planners::WallMode wall_mode = planners::WallMode::Centre;
+  double wall_distance_m = 1.0;  // WallFollow, left/right modes
+  double distance_m = 0.0;       // WallFollow: 0 = no distance goal
+  double stop_distance_m = 1.5;  // WallFollow: stop this far before an obstacle
+  std::optional<double> hold_height_m;
 };
 
 struct FlyMission {

@@ -54,14 +54,17 @@ std::string summaryJson(const FlyMission& mission, const FlyResult& r) {
   json segments = json::array();
   bool all_completed = !r.segments.empty();
   for (const SegmentResult& s : r.segments) {
-    segments.push_back({{"label", s.label},
-                        {"type", toString(s.type)},
-                        {"start_s", s.start_s},
-                        {"end_s", s.end_s},
-                        {"completed", s.completed},
-                        {"tracked", s.tracked.empty() ? json(nullptr) : json(s.tracked)},
-                        {"rms_error", number(s.rms_error)},
-                        {"max_error", number(s.max_error)}});
+    segments.push_back(
+        {{"label", s.label},
+         {"type", toString(s.type)},
+         {"start_s", s.start_s},
+         {"end_s", s.end_s},
+         {"completed", s.completed},
+         {"tracked", s.tracked.empty() ? json(nullptr) : json(s.tracked)},
+         {"rms_error", number(s.rms_error)},
+         {"max_error", number(s.max_error)},
+         {"mean_speed_m_s", s.mean_speed_m_s},
+         {"local_status", s.local_status.empty() ? json(nullptr) : json(s.local_status)}});
     all_completed = all_completed && s.completed;
   }
   j["segments"] = segments;
@@ -79,13 +82,14 @@ void writeFlyReport(const FlyMission& mission, const FlyResult& r, const std::st
   std::ofstream csv = open(dir / "state.csv");
   csv << "t_s,segment,x_true,y_true,z_true,x_est,y_est,z_est,vx_true,vy_true,vz_true,vx_est,"
          "vy_est,vz_est,yaw_true,yaw_est,height_true,height_est,est_valid,q_p,q_gpz,q_vxy,q_vz,"
-         "q_att,selected,dust,on_floor,x_ref,y_ref,z_ref,control_mode,input_fault\n";
+         "q_att,selected,dust,on_floor,x_ref,y_ref,z_ref,control_mode,input_fault,local_status,"
+         "offset_est,free_ahead_est,offset_true\n";
   for (const StateRow& row : r.rows) {
     char line[512];
     std::snprintf(
         line, sizeof line,
         "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,"
-        "%.4f,%.4f,%d,%d,%d,%d,%d,%d,%s,%.3f,%d,%.4f,%.4f,%.4f,%s,%s\n",
+        "%.4f,%.4f,%d,%d,%d,%d,%d,%d,%s,%.3f,%d,%.4f,%.4f,%.4f,%s,%s,%s,%.4f,%.4f,%.4f\n",
         row.t_s, row.segment, row.p_true.x(), row.p_true.y(), row.p_true.z(), row.p_est.x(),
         row.p_est.y(), row.p_est.z(), row.v_true.x(), row.v_true.y(), row.v_true.z(), row.v_est.x(),
         row.v_est.y(), row.v_est.z(), row.yaw_true_rad, row.yaw_est_rad, row.height_true_m,
@@ -93,7 +97,8 @@ void writeFlyReport(const FlyMission& mission, const FlyResult& r, const std::st
         row.quality.vz, row.quality.att,
         row.selected >= 0 ? r.stream_names.at(static_cast<std::size_t>(row.selected)).c_str() : "",
         row.dust_density, row.on_floor, row.p_ref.x(), row.p_ref.y(), row.p_ref.z(),
-        row.control_mode, row.input_fault);
+        row.control_mode, row.input_fault, row.local_status, row.offset_est_m, row.free_ahead_est_m,
+        row.offset_true_m);
     csv << line;
   }
   std::ofstream events = open(dir / "events.csv");

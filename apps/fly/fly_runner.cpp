@@ -8,9 +8,13 @@
 
 #include "controllers/flight_controller.hpp"
 #include "estimation/resiliency_logic.hpp"
+#include "planners/local/corridor_estimator.hpp"
+#include "planners/local/wall_follower.hpp"
 #include "sim/environment/environment.hpp"
 #include "sim/odometry/emulated_stream.hpp"
 #include "sim/sensors/imu_model.hpp"
+#include "sim/sensors/lidar_cloud.hpp"
+#include "sim/sensors/lidar_model.hpp"
 
 namespace hero::fly {
 namespace {
@@ -18,6 +22,8 @@ namespace {
 constexpr TimeUs kStepUs = 1000;            // vehicle integration period handed to Quadrotor::step
 constexpr TimeUs kSettleUs = 1'000'000;     // segment errors are counted after this settling time
 constexpr TimeUs kInitWaitUs = 15'000'000;  // longest wait for a valid estimate before take-off
+constexpr TimeUs kStoppedUs = 1'000'000;    // a wall_follow stopped this long at an obstacle ends
+constexpr double kStoppedSpeed_m_s = 0.1;   // "stopped": estimated horizontal speed below this
 
 double yawOf(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
@@ -43,6 +49,52 @@ controllers::VehicleModel vehicleModelOf(const sim::QuadrotorParams& p) {
   v.max_torque_nm = {0.5 * lever_m * weight, 0.5 * lever_m * weight,
                      0.5 * p.torque_coeff_n_m_s2 / p.thrust_coeff_n_s2 * weight};
   return v;
+}
+
+// Where p_world is across the nearest tunnel of the world: the signed horizontal offset from the
+// centre line (positive to the left of the segment's polyline direction), the half width there and
+// the polyline direction. Chambers and junction columns are not tunnels: the nearest segment wins.
+struct CentreLineOffset {
+  bool found = false;
+  double offset_m = 0.0;
+  double half_width_m = 0.0;
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
+};
+
+CentreLineOffset nearestCentreLine(const sim::MineDescription& d, const Eigen::Vector3d& p_world) {
+  CentreLineOffset best;
+  double best_distance = std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d p = p_world.head<2>();
+  for (const sim::SegmentSpec& seg : d.segments) {
+    for (std::size_t i = 1; i < seg.points_m.size(); ++i) {
+      const Eigen::Vector2d a = seg.points_m[i - 1].head<2>(), b = seg.points_m[i].head<2>();
+      const Eigen::Vector2d ab = b - a;
+      const double length = ab.norm();
+      if (length < 1e-9) continue;
+      const Eigen::Vector2d u = ab / length;
+      const double f = std::clamp((p - a).dot(u) / length, 0.0, 1.0);
+      const Eigen::Vector2d foot = a + f * ab;
+      const double distance = (p - foot).norm();
+      if (distance >= best_distance) continue;
+      best_distance = distance;
+      best.found = true;
+      best.direction = u;
+      best.offset_m = u.x() * (p - foot).y() - u.y() * (p - foot).x();
+      const double w0 =
+          seg.width_m.empty() ? 0.0 : seg.width_m[std::min(i - 1, seg.width_m.size() - 1)];
+      const double w1 =
+          seg.width_m.empty() ? 0.0 : seg.width_m[std::min(i, seg.width_m.size() - 1)];
+      best.half_width_m = 0.5 * (w0 + f * (w1 - w0));
+    }
+  }
+  return best;
+}
+
+bool usesLocal(const FlyMission& m) {
+  for (const Segment& s : m.segments) {
+    if (s.type == SegmentType::WallFollow || s.type == SegmentType::LocalHover) return true;
+  }
+  return false;
 }
 
 // Running error statistics of one segment.
@@ -91,6 +143,12 @@ struct FlyRun::Impl {
     control_period_us = static_cast<TimeUs>(std::llround(1e6 / m.controller_rate_hz));
     imu_period_us = static_cast<TimeUs>(std::llround(1e6 / m.imu.rate_hz));
     row_period_us = static_cast<TimeUs>(std::llround(1e6 / m.csv_rate_hz));
+    if (usesLocal(m)) {
+      lidar = std::make_unique<sim::LidarModel>(world, sim::LidarParams{}, m.seed * 104'729 + 3);
+      lidar_period_us = static_cast<TimeUs>(std::llround(1e6 / lidar->params().rate_hz));
+      corridor_estimator.reserve(static_cast<std::size_t>(lidar->params().rings) *
+                                 static_cast<std::size_t>(lidar->params().columns));
+    }
     max_us = static_cast<TimeUs>(m.max_duration_s * 1e6);
     result.rows.reserve(
         static_cast<std::size_t>(std::min(m.max_duration_s * m.csv_rate_hz, 200'000.0)) + 2);
@@ -126,6 +184,10 @@ struct FlyRun::Impl {
     env.step(t, state.p_world, std::max(0.0, height), thrust_over_weight);
     const sim::EnvironmentConditions here = env.at(state.p_world);
     dust_here = here.dust_density;
+    if (lidar && t >= next_scan_us) {
+      next_scan_us += lidar_period_us;
+      if (env.delivers(sim::SensorId::Lidar, t)) scanCorridor(here);
+    }
 
     sim::EmulatedTruth truth;
     truth.stamp_us = t;
@@ -163,6 +225,28 @@ struct FlyRun::Impl {
       record();
     }
     if (t >= max_us) done = true;
+  }
+
+  // One LiDAR scan from the true pose; the corridor from it with the estimate's attitude (the
+  // latest HeroState, at most one controller period old).
+  void scanCorridor(const sim::EnvironmentConditions& here) {
+    Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
+    T_world_body.linear() = state.q_world_body.normalized().toRotationMatrix();
+    T_world_body.translation() = state.p_world;
+    lidar->scan(T_world_body, t, here, scan);
+    sim::toPointCloud(scan, cloud);
+    corridor = corridor_estimator.estimate(cloud, lidar->params().T_body_lidar, logic.state());
+  }
+
+  // The true lateral offset from the nearest tunnel centre line, + left of where the vehicle faces.
+  CentreLineOffset trueOffset() const {
+    CentreLineOffset c = nearestCentreLine(world.description(), state.p_world);
+    const double yaw = yawOf(state.q_world_body);
+    if (c.direction.dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw))) < 0.0) {
+      c.offset_m = -c.offset_m;
+      c.direction = -c.direction;
+    }
+    return c;
   }
 
   void drainLogic() {
@@ -219,7 +303,12 @@ struct FlyRun::Impl {
     const Segment& s = m.segments[static_cast<std::size_t>(segment)];
     seg_start_us = t;
     stats = {};
+    speed_sum = 0.0;
+    speed_n = 0;
     seg_completed = false;
+    local_status = nullptr;
+    travelled_m = 0.0;
+    stopped_since_us = -1;
     const Eigen::Vector3d p_est = hero.valid ? hero.p_world : Eigen::Vector3d::Zero();
     const double yaw_est = hero.valid ? yawOf(hero.q_world_body) : 0.0;
     ref_yaw = s.yaw_rad.value_or(yaw_est);
@@ -233,6 +322,19 @@ struct FlyRun::Impl {
         path.insert(path.end(), s.points_m.begin(), s.points_m.end());
         path_s = 0.0;
         ref_p = p_est;
+        break;
+      case SegmentType::WallFollow: {
+        planners::WallFollowParams p;
+        p.speed_m_s = s.speed_m_s;
+        p.mode = s.wall_mode;
+        p.wall_distance_m = s.wall_distance_m;
+        p.stop_distance_m = s.stop_distance_m;
+        if (s.hold_height_m) p.height_m = *s.hold_height_m;
+        follower = planners::WallFollower(p);
+        break;
+      }
+      case SegmentType::LocalHover:
+        ref_p = missionPosition();  // the truth, only to measure the drift
         break;
       default:
         break;
@@ -253,6 +355,8 @@ struct FlyRun::Impl {
     r.tracked = trackedQuantity(s.type);
     r.rms_error = r.tracked.empty() ? std::numeric_limits<double>::quiet_NaN() : stats.rms();
     r.max_error = r.tracked.empty() ? std::numeric_limits<double>::quiet_NaN() : stats.max;
+    r.mean_speed_m_s = speed_n > 0 ? speed_sum / static_cast<double>(speed_n) : 0.0;
+    if (local_status) r.local_status = local_status;
     return r;
   }
 
@@ -267,6 +371,10 @@ struct FlyRun::Impl {
         return "velocity (m/s)";
       case SegmentType::AltitudeHold:
         return "height (m)";
+      case SegmentType::WallFollow:
+        return "lateral offset from the followed line (m)";
+      case SegmentType::LocalHover:
+        return "horizontal drift (m)";
       default:
         return "";
     }
@@ -338,10 +446,49 @@ struct FlyRun::Impl {
         sp.mode = controllers::ControlMode::Idle;
         goal = elapsed_s >= s.duration_s;
         break;
+      case SegmentType::WallFollow: {
+        const planners::LocalCommand cmd = follower.update(corridor, hero, t);
+        sp = cmd.setpoint;
+        local_status = planners::toString(cmd.status);
+        // Distance on the estimated velocity: Local has no position.
+        double speed_est = std::numeric_limits<double>::quiet_NaN();
+        if (hero.valid && hero.v_body.allFinite()) {
+          speed_est = (hero.q_world_body * hero.v_body).head<2>().norm();
+          travelled_m += speed_est * dt_s;
+        }
+        const bool stopped = (cmd.status == planners::LocalStatus::Blocked ||
+                              cmd.status == planners::LocalStatus::DeadEnd) &&
+                             speed_est < kStoppedSpeed_m_s;
+        if (!stopped) {
+          stopped_since_us = -1;
+        } else if (stopped_since_us < 0) {
+          stopped_since_us = t;
+        }
+        goal = (s.duration_s > 0.0 && elapsed_s >= s.duration_s) ||
+               (s.distance_m > 0.0 && travelled_m >= s.distance_m) ||
+               (stopped_since_us >= 0 && t - stopped_since_us >= kStoppedUs);
+        const CentreLineOffset c = trueOffset();
+        double reference = 0.0;
+        if (s.wall_mode == planners::WallMode::Left) reference = c.half_width_m - s.wall_distance_m;
+        if (s.wall_mode == planners::WallMode::Right)
+          reference = s.wall_distance_m - c.half_width_m;
+        error = std::abs(c.offset_m - reference);
+        break;
+      }
+      case SegmentType::LocalHover:
+        sp = planners::hoverSetpoint();
+        local_status = planners::toString(planners::LocalStatus::Hovering);
+        goal = elapsed_s >= s.duration_s;
+        error = (p_true - ref_p).head<2>().norm();
+        break;
     }
     if (settled) stats.add(error);
+    speed_sum += missionVelocity().head<2>().norm();
+    ++speed_n;
     if (goal) seg_completed = true;
-    const bool timed_out = !isTimed(s.type) && elapsed_s >= s.timeout_s;
+    const bool timed_out = !isTimed(s.type) &&
+                           !(s.type == SegmentType::WallFollow && s.duration_s > 0.0) &&
+                           elapsed_s >= s.timeout_s;
     if (goal || timed_out) enterSegment(segment + 1, hero);
     return sp;
   }
@@ -404,6 +551,12 @@ struct FlyRun::Impl {
     row.on_floor = state.on_floor;
     row.control_mode = controllers::toString(controller.status().active);
     row.input_fault = controllers::toString(controller.status().input_fault);
+    if (lidar) {
+      row.local_status = local_status ? local_status : "";
+      row.offset_est_m = corridor.offset_m;
+      row.free_ahead_est_m = corridor.free_ahead_m;
+      row.offset_true_m = trueOffset().offset_m;
+    }
     result.rows.push_back(row);
   }
 
@@ -438,6 +591,20 @@ struct FlyRun::Impl {
   double ref_yaw = 0.0;
   std::vector<Eigen::Vector3d> path;
   double path_s = 0.0;
+  double speed_sum = 0.0;
+  long speed_n = 0;
+
+  // Local segments: the LiDAR (missions with wall_follow or local_hover only), its corridor.
+  std::unique_ptr<sim::LidarModel> lidar;
+  TimeUs lidar_period_us = 100'000, next_scan_us = 0;
+  sim::LidarScan scan;
+  pcl::PointCloud<sim::LidarPoint> cloud;
+  planners::CorridorEstimator corridor_estimator;
+  planners::CorridorEstimate corridor;
+  planners::WallFollower follower;
+  const char* local_status = nullptr;  // the follower's, in a wall_follow segment
+  double travelled_m = 0.0;
+  TimeUs stopped_since_us = -1;
 
   FlyResult result;
 };

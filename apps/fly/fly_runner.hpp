@@ -8,7 +8,9 @@
 // Per 1 ms step (the vehicle's integration period): environment, emulated streams (each at its own
 // rate and latency), the IMU at its rate; every controller period the resiliency logic is updated,
 // its re-init requests go to the streams, the segment logic picks a setpoint and the controller's
-// thrust and torques are held until the next period.
+// thrust and torques are held until the next period. Missions with Local segments (wall_follow,
+// local_hover) also scan the simulated LiDAR at its rate (10 Hz) from the true pose, under the
+// environment's dust, and estimate the corridor from each scan with the estimate's attitude.
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -43,6 +45,14 @@ struct StateRow {
   bool on_floor = false;
   const char* control_mode = "";  // what the controller flew (controllers::toString)
   const char* input_fault = "";   // why it refused its input, if it did
+  // Missions with Local segments: the latest corridor estimate (offset from the centre line, +
+  // left; free distance ahead), the wall follower's status in a wall_follow segment, and the true
+  // offset from the nearest tunnel centre line of the world (+ left of the direction the vehicle
+  // faces).
+  const char* local_status = "";
+  double offset_est_m = std::numeric_limits<double>::quiet_NaN();
+  double free_ahead_est_m = std::numeric_limits<double>::quiet_NaN();
+  double offset_true_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct SegmentResult {
@@ -51,11 +61,15 @@ struct SegmentResult {
   double start_s = 0.0, end_s = 0.0;
   bool completed = false;  // goal met (or its duration flown) before the timeout
   // What is tracked: position (Takeoff, Hover, Waypoints: true position vs reference, m), velocity
-  // (Velocity: true vs commanded heading-frame velocity, m/s), height (AltitudeHold, m); landings
-  // track nothing (NaN).
+  // (Velocity: true vs commanded heading-frame velocity, m/s), height (AltitudeHold, m), the true
+  // lateral offset from the line the wall follower holds (WallFollow: the tunnel centre line, or
+  // wall_distance_m from a wall, from the world's geometry, m), the horizontal drift from where it
+  // started (LocalHover, m); landings track nothing (NaN).
   std::string tracked;
   double rms_error = 0.0;
   double max_error = 0.0;
+  double mean_speed_m_s = 0.0;  // true horizontal speed, averaged over the segment
+  std::string local_status;     // WallFollow: the follower's status when the segment ended
 };
 
 struct FlyResult {

@@ -75,8 +75,10 @@ void validate(const WallFollowParams& p) {
   require(positive(p.max_yaw_rate_rad_s), "max_yaw_rate_rad_s", "finite and > 0",
           p.max_yaw_rate_rad_s);
   require(positive(p.stop_distance_m), "stop_distance_m", "finite and > 0", p.stop_distance_m);
-  require(std::isfinite(p.slow_distance_m) && p.slow_distance_m > p.stop_distance_m,
-          "slow_distance_m", "finite and > stop_distance_m", p.slow_distance_m);
+  require(positive(p.braking_decel_m_s2), "braking_decel_m_s2", "finite and > 0",
+          p.braking_decel_m_s2);
+  require(std::isfinite(p.stop_hysteresis_m) && p.stop_hysteresis_m >= 0.0, "stop_hysteresis_m",
+          "finite and >= 0", p.stop_hysteresis_m);
   require(positive(p.max_heading_error_rad) && p.max_heading_error_rad <= std::numbers::pi / 2.0,
           "max_heading_error_rad", "in (0, pi/2]", p.max_heading_error_rad);
   require(positive(p.max_accel_m_s2), "max_accel_m_s2", "finite and > 0", p.max_accel_m_s2);
@@ -106,6 +108,7 @@ void WallFollower::reset() {
   has_last_ = false;
   last_us_ = 0;
   vx_ = vy_ = yaw_rate_ = 0.0;
+  stopped_ = false;
   half_width_m_ = std::numeric_limits<double>::quiet_NaN();
 }
 
@@ -136,12 +139,14 @@ LocalCommand WallFollower::update(const CorridorEstimate& corridor,
     cmd.axis_rad = axis;
     cmd.free_ahead_m = corridor.free_ahead_m;
 
-    const double ramp = std::clamp(
-        (corridor.free_ahead_m - p.stop_distance_m) / (p.slow_distance_m - p.stop_distance_m), 0.0,
-        1.0);
+    if (corridor.free_ahead_m <= p.stop_distance_m) stopped_ = true;
+    if (corridor.free_ahead_m > p.stop_distance_m + p.stop_hysteresis_m) stopped_ = false;
+    const double braking = std::sqrt(2.0 * p.braking_decel_m_s2 *
+                                     std::max(0.0, corridor.free_ahead_m - p.stop_distance_m));
+    const double allowed = stopped_ ? 0.0 : std::min(p.speed_m_s, braking);
     const double heading_error = std::min(std::abs(axis), p.max_heading_error_rad);
     const double align = std::cos(heading_error / p.max_heading_error_rad * std::numbers::pi / 2.0);
-    const double forward = p.speed_m_s * ramp * align;
+    const double forward = allowed * align;
 
     double e = 0.0;  // lateral error in the axis frame, + means "move left"
     switch (p.mode) {
@@ -169,9 +174,9 @@ LocalCommand WallFollower::update(const CorridorEstimate& corridor,
     vy = sa * forward + ca * lateral;
     yaw_rate = std::clamp(p.yaw_gain_1_s * axis, -p.max_yaw_rate_rad_s, p.max_yaw_rate_rad_s);
 
-    if (corridor.free_ahead_m <= p.stop_distance_m) {
+    if (stopped_) {
       cmd.status = corridor.end_wall ? LocalStatus::DeadEnd : LocalStatus::Blocked;
-    } else if (ramp < 1.0) {
+    } else if (allowed < p.speed_m_s) {
       cmd.status = LocalStatus::Slowing;
     } else {
       cmd.status = LocalStatus::Following;

@@ -6,8 +6,9 @@
 // (x forward and horizontal, y left, z up) and a yaw rate; the flight controller closes that loop
 // on the estimated velocity, which Local requires to be Good. Law (docs/local_behaviors.md), in the
 // axis frame (x along the tunnel axis, the direction closest to the heading; y left):
-//   forward = speed * clamp((free_ahead - stop) / (slow - stop), 0, 1) * max(0, cos(heading error)
-//             shaped to 0 at max_heading_error_rad)
+//   forward = min(speed, sqrt(2 braking_decel (free_ahead - stop))) * cos(heading error shaped to
+//             reach 0 at max_heading_error_rad); 0 once stopped (free_ahead <= stop, released
+//             beyond stop + stop_hysteresis_m)
 //   lateral = clamp(lateral_gain * e, +-max_lateral_speed), e from the mode (centre: -offset, or
 //             with one wall seen the last half width from it; left: left_m - wall_distance;
 //             right: wall_distance - right_m)
@@ -39,7 +40,7 @@ const char* toString(WallMode mode);
 
 enum class LocalStatus : std::uint8_t {
   Following = 0,  // at the set speed along the axis
-  Slowing = 1,    // an obstacle within slow_distance_m: speed ramping down
+  Slowing = 1,    // braking for an obstacle ahead: speed ramping down
   Blocked = 2,    // an obstacle within stop_distance_m, the corridor goes on beside it: stopped
   DeadEnd = 3,    // the corridor ends within stop_distance_m: stopped
   NoWalls = 4,    // no usable corridor estimate (or not the wall the mode follows): hovering
@@ -55,9 +56,12 @@ struct WallFollowParams {
   double max_lateral_speed_m_s = 0.5;
   double yaw_gain_1_s = 1.0;
   double max_yaw_rate_rad_s = 0.5;
-  // Forward speed ramps from full at slow_distance_m to zero at stop_distance_m (> stop).
+  // Forward speed follows a constant-deceleration profile to zero at stop_distance_m before the
+  // obstacle (from 1 m/s at 0.4 m/s^2 it starts slowing 1.25 m before), so the stop is reached in
+  // finite time; stopped, it moves on only once the free distance exceeds stop + hysteresis.
   double stop_distance_m = 1.5;
-  double slow_distance_m = 4.0;
+  double braking_decel_m_s2 = 0.4;
+  double stop_hysteresis_m = 0.3;
   // Forward speed scales with cos(heading error * pi/2 / max_heading_error_rad): zero when the
   // heading is this far off the axis (a turn at a bend is flown nearly on the spot).
   double max_heading_error_rad = 1.0;
@@ -105,6 +109,7 @@ class WallFollower {
   bool has_last_ = false;
   TimeUs last_us_ = 0;
   double vx_ = 0.0, vy_ = 0.0, yaw_rate_ = 0.0;  // last command, heading frame
+  bool stopped_ = false;                         // at an obstacle, until the hysteresis releases
   // Centre mode: half the corridor width when both walls were last seen, held from the one wall
   // left while the other is missing (NaN before both were seen: no lateral correction then).
   double half_width_m_ = std::numeric_limits<double>::quiet_NaN();

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -219,6 +220,114 @@ TEST(FlyCrash, FlyingIntoTheWallEndsTheRunAsACrashWithTimeAndPlace) {
   EXPECT_NEAR(r.crash->contact_world.y(), 2.0, 0.2);
   EXPECT_FALSE(r.segments.back().completed);
   EXPECT_FALSE(r.landed);
+}
+
+// test_tunnel's centre line in the world frame: (0, 0) to (30, 0), then 15 m at 30 degrees to the
+// closed end at (42.99, 7.5); 4 m wide. The signed horizontal offset from it (+ left of the
+// direction of travel from the start), worked out here from the world file's geometry.
+constexpr double kBend = 30.0 * 3.14159265358979323846 / 180.0;
+const Eigen::Vector2d kBendAt(30.0, 0.0);
+const Eigen::Vector2d kEnd(42.990381, 7.5);
+double tunnelOffset(const Eigen::Vector2d& p) {
+  const Eigen::Vector2d u2(std::cos(kBend), std::sin(kBend));
+  const double first = p.y();  // leg 1 runs along +x
+  const double along2 = (p - kBendAt).dot(u2);
+  const double second = u2.x() * (p - kBendAt).y() - u2.y() * (p - kBendAt).x();
+  if (p.x() <= kBendAt.x() && along2 <= 0.0) return first;
+  const double d1 = p.x() <= kBendAt.x() ? std::abs(first) : (p - kBendAt).norm();
+  const double d2 = along2 >= 0.0 ? std::abs(second) : (p - kBendAt).norm();
+  return d1 <= d2 ? first : second;
+}
+
+// The vehicle starts at rest at world (5, 0) facing +x: mission frame = world shifted by 5 m in x.
+Eigen::Vector2d worldXy(const StateRow& row) {
+  return row.p_true.head<2>() + Eigen::Vector2d(5.0, 0.0);
+}
+
+const FlyResult& wallFollow() {
+  static const FlyResult r = fly(loadFlyMission(kDir + "/tunnel_wall_follow.yaml"));
+  return r;
+}
+
+TEST(FlyWallFollow, FollowsTheTunnelThroughTheBendCentredAndStopsBeforeTheClosedEnd) {
+  const FlyResult& r = wallFollow();
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.landed);
+  ASSERT_EQ(r.segments.size(), 5u);
+  for (const SegmentResult& s : r.segments) EXPECT_TRUE(s.completed) << s.label;
+  const SegmentResult& wf = r.segments[2];
+  ASSERT_EQ(wf.type, SegmentType::WallFollow);
+  EXPECT_EQ(wf.local_status, "DeadEnd");  // it ended stopped at the closed end, not on time
+  EXPECT_LT(wf.end_s - wf.start_s, 80.0);
+
+  double sum_sq = 0.0, max_offset = 0.0, furthest_along_leg2 = -1e9;
+  int n = 0;
+  const Eigen::Vector2d u2(std::cos(kBend), std::sin(kBend));
+  Eigen::Vector2d last = Eigen::Vector2d::Zero();
+  for (const StateRow& row : r.rows) {
+    if (row.segment != 2 || row.t_s < wf.start_s + 1.0) continue;
+    const Eigen::Vector2d p = worldXy(row);
+    const double offset = tunnelOffset(p);
+    sum_sq += offset * offset;
+    max_offset = std::max(max_offset, std::abs(offset));
+    ++n;
+    furthest_along_leg2 = std::max(furthest_along_leg2, (p - kBendAt).dot(u2));
+    last = p;
+    // The runner's offset from the world geometry agrees with this one.
+    EXPECT_NEAR(row.offset_true_m, offset, 1e-6) << row.t_s;
+  }
+  ASSERT_GT(n, 100);
+  const double rms = std::sqrt(sum_sq / n);
+  const double to_end = (kEnd - last).dot(u2);
+  std::printf(
+      "wall_follow: lateral offset rms %.3f m, max %.3f m; mean speed %.2f m/s; %.1f m "
+      "along the second leg; stopped %.2f m before the closed end after %.1f s\n",
+      rms, max_offset, wf.mean_speed_m_s, furthest_along_leg2, to_end, wf.end_s - wf.start_s);
+  EXPECT_LT(rms, 0.25);
+  EXPECT_LT(max_offset, 0.6);
+  EXPECT_GT(furthest_along_leg2, 8.0) << "it did not get through the bend";
+  EXPECT_GT(to_end, 0.8) << "too close to the closed end";
+  EXPECT_LT(to_end, 2.5) << "stopped too early";
+  EXPECT_GT(wf.mean_speed_m_s, 0.6);
+  EXPECT_NEAR(wf.rms_error, rms, 0.05);  // the runner's own figure, from the same geometry
+}
+
+TEST(FlyWallFollow, LocalHoverAfterTheStopDriftsLittle) {
+  const FlyResult& r = wallFollow();
+  ASSERT_GE(r.segments.size(), 4u);
+  for (std::size_t i : {1u, 3u}) {
+    const SegmentResult& s = r.segments[i];
+    ASSERT_EQ(s.type, SegmentType::LocalHover);
+    EXPECT_EQ(s.tracked, "horizontal drift (m)");
+    EXPECT_LT(s.max_error, i == 1u ? 0.1 : 0.3) << s.label;
+  }
+}
+
+TEST(FlyWallFollow, LeftWallModeHoldsItsDistanceAndADistanceGoalEndsTheSegment) {
+  const FlyResult r = fly(inlineMission(
+      "  - {type: takeoff, height_m: 1.5}\n"
+      "  - {type: wall_follow, mode: left, wall_distance_m: 1.2, speed_m_s: 1.0, distance_m: 12}\n"
+      "  - {type: local_hover, duration_s: 2}\n"));
+  EXPECT_FALSE(r.crashed);
+  ASSERT_EQ(r.segments.size(), 3u);
+  const SegmentResult& wf = r.segments[1];
+  EXPECT_TRUE(wf.completed);
+  double start_x = std::nan(""), end_x = 0.0, sum = 0.0;
+  int n = 0;
+  for (const StateRow& row : r.rows) {
+    if (row.segment != 1) continue;
+    if (std::isnan(start_x)) start_x = worldXy(row).x();
+    end_x = worldXy(row).x();
+    if (row.t_s > wf.start_s + 4.0) {
+      sum += tunnelOffset(worldXy(row));
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 50);
+  // 1.2 m from the left wall of a 4 m tunnel: 0.8 m left of the centre.
+  EXPECT_NEAR(sum / n, 0.8, 0.15);
+  EXPECT_NEAR(end_x - start_x, 12.0, 1.0);
+  EXPECT_LT(wf.rms_error, 0.2);
 }
 
 }  // namespace

@@ -79,7 +79,7 @@ TEST(FlyMission, ErrorsNameTheFileLineAndKey) {
   EXPECT_THAT(errorOf(mission("setpoints:\n  - {type: hoover, duration_s: 1}\n")),
               HasSubstr("t.yaml:9: setpoints[0].type: unknown segment type 'hoover' (takeoff, "
                         "hover, waypoints, velocity, altitude_hold, attitude_land, "
-                        "open_loop_land, wait)"));
+                        "open_loop_land, wait, wall_follow, local_hover)"));
   EXPECT_THAT(errorOf(mission("setpoints:\n  - {type: hover}\n")),
               HasSubstr("t.yaml:9: setpoints[0]: missing required key 'duration_s'"));
   EXPECT_THAT(errorOf(mission("setpoints:\n  - {type: waypoints, points_m: []}\n")),
@@ -103,6 +103,48 @@ TEST(FlyMission, ErrorsNameTheFileLineAndKey) {
 
 TEST(FlyMission, UnreadableFile) {
   EXPECT_THROW(loadFlyMission("/nonexistent/m.yaml"), MissionError);
+}
+
+TEST(FlyMission, ParsesLocalSegments) {
+  const FlyMission m = parseFlyMission(
+      mission("setpoints:\n"
+              "  - {type: takeoff}\n"
+              "  - {type: local_hover, duration_s: 2}\n"
+              "  - {type: wall_follow, mode: left, wall_distance_m: 1.2, speed_m_s: 0.8, "
+              "distance_m: 12, height_m: 1.4}\n"
+              "  - {type: wall_follow, duration_s: 30}\n"),
+      kDir + "/t.yaml");
+  ASSERT_EQ(m.segments.size(), 4u);
+  EXPECT_EQ(m.segments[1].type, SegmentType::LocalHover);
+  EXPECT_DOUBLE_EQ(m.segments[1].duration_s, 2.0);
+  const Segment& left = m.segments[2];
+  EXPECT_EQ(left.type, SegmentType::WallFollow);
+  EXPECT_EQ(left.wall_mode, planners::WallMode::Left);
+  EXPECT_DOUBLE_EQ(left.wall_distance_m, 1.2);
+  EXPECT_DOUBLE_EQ(left.speed_m_s, 0.8);
+  EXPECT_DOUBLE_EQ(left.distance_m, 12.0);
+  ASSERT_TRUE(left.hold_height_m.has_value());
+  EXPECT_DOUBLE_EQ(*left.hold_height_m, 1.4);
+  const Segment& centre = m.segments[3];
+  EXPECT_EQ(centre.wall_mode, planners::WallMode::Centre);
+  EXPECT_DOUBLE_EQ(centre.duration_s, 30.0);
+  EXPECT_DOUBLE_EQ(centre.stop_distance_m, 1.5);
+  EXPECT_FALSE(centre.hold_height_m.has_value());
+}
+
+TEST(FlyMission, BadLocalSegmentsNameTheLineAndKey) {
+  EXPECT_THAT(errorOf(mission("setpoints:\n"
+                              "  - {type: wall_follow, speed_m_s: 1}\n")),
+              HasSubstr("t.yaml:9: setpoints[0]: wall_follow needs duration_s or distance_m"));
+  EXPECT_THAT(errorOf(mission("setpoints:\n"
+                              "  - {type: wall_follow, duration_s: 5, mode: middle}\n")),
+              HasSubstr("mode: expected centre, left or right, got 'middle'"));
+  EXPECT_THAT(errorOf(mission("setpoints:\n"
+                              "  - {type: wall_follow, duration_s: 5, speed_m_s: 9}\n")),
+              HasSubstr("speed_m_s"));
+  EXPECT_THAT(errorOf(mission("setpoints:\n"
+                              "  - {type: local_hover}\n")),
+              HasSubstr("missing required key 'duration_s'"));
 }
 
 }  // namespace

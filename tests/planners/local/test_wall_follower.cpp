@@ -146,14 +146,22 @@ TEST(WallFollower, TheHeadingChangeSinceTheScanIsTakenOff) {
 }
 
 TEST(WallFollower, SlowsNearAnObstacleAndStopsBlockedOrAtADeadEnd) {
-  WallFollowParams p;  // stop 1.5 m, slow from 4 m
+  WallFollowParams p;  // stop 1.5 m, braking at 0.4 m/s^2, hysteresis 0.3 m
   WallFollower f(p);
-  LocalCommand cmd = settle(f, corridor(0.0, 0.0, 2.75), level());
+  // 0.5 m short of the stop distance: sqrt(2 * 0.4 * 0.5) = 0.632 m/s.
+  LocalCommand cmd = settle(f, corridor(0.0, 0.0, 2.0), level());
   EXPECT_EQ(cmd.status, LocalStatus::Slowing);
-  EXPECT_NEAR(cmd.setpoint.velocity_m_s.x(), 0.5 * p.speed_m_s, 1e-9);
+  EXPECT_NEAR(cmd.setpoint.velocity_m_s.x(), std::sqrt(0.4), 1e-9);
   cmd = settle(f, corridor(0.0, 0.0, 1.2), level());
   EXPECT_EQ(cmd.status, LocalStatus::Blocked);
   EXPECT_NEAR(cmd.setpoint.velocity_m_s.x(), 0.0, 1e-9);
+  // Stopped, it stays stopped within the hysteresis, and moves on beyond it.
+  cmd = settle(f, corridor(0.0, 0.0, 1.7), level());
+  EXPECT_EQ(cmd.status, LocalStatus::Blocked);
+  EXPECT_NEAR(cmd.setpoint.velocity_m_s.x(), 0.0, 1e-9);
+  cmd = settle(f, corridor(0.0, 0.0, 1.9), level());
+  EXPECT_EQ(cmd.status, LocalStatus::Slowing);
+  EXPECT_GT(cmd.setpoint.velocity_m_s.x(), 0.1);
   CorridorEstimate end = corridor(0.0, 0.0, 1.4);
   end.end_wall = true;
   cmd = settle(f, end, level());
@@ -196,12 +204,12 @@ TEST(WallFollower, HoverSetpointIsZeroVelocityInVelocityMode) {
 
 TEST(WallFollower, ParametersOutOfRangeAreRejectedByName) {
   WallFollowParams p;
-  p.slow_distance_m = 1.0;  // below stop_distance_m
+  p.braking_decel_m_s2 = 0.0;
   try {
     WallFollower bad(p);
-    FAIL() << "accepted slow_distance_m below stop_distance_m";
+    FAIL() << "accepted braking_decel_m_s2 = 0";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("slow_distance_m"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("braking_decel_m_s2"), std::string::npos);
   }
   p = {};
   p.speed_m_s = 0.0;
