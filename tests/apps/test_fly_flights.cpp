@@ -330,5 +330,50 @@ TEST(FlyWallFollow, LeftWallModeHoldsItsDistanceAndADistanceGoalEndsTheSegment) 
   EXPECT_LT(wf.rms_error, 0.2);
 }
 
+TEST(FlyWallFollow, ThroughAStandingDustCloudItNeitherStopsNorLeavesTheCentre) {
+  // The muck-pile cloud of tunnel_dust (density 0.7, 9-19 m down the tunnel) on the path: the
+  // LiDAR sees spurious near returns and dropouts there, the VIO fails and the LIO takes over.
+  const std::string text =
+      "name: dusty_wall_follow\n"
+      "world: ../worlds/test_tunnel.yaml\n"
+      "start: {x_m: 5, y_m: 0}\n"
+      "resiliency: {imu: {nominal_rate_hz: 200}, imu_rate_output: true}\n"
+      "streams:\n"
+      "  - {name: vio, rank: 0, nominal_rate_hz: 20, provides: [position, attitude, velocity]}\n"
+      "  - {name: lio, rank: 1, nominal_rate_hz: 10, provides: [position, attitude, velocity]}\n"
+      "emulated_streams:\n"
+      "  - {name: vio, kind: vio}\n"
+      "  - {name: lio, kind: lio}\n"
+      "environment:\n"
+      "  dust_clouds:\n"
+      "    - {name: muck_pile, sphere: {center: [14, 0, 1.5], radius_m: 3.5, edge_m: 1.5},\n"
+      "       hold_s: 1000, peak_density: 0.7}\n"
+      "setpoints:\n"
+      "  - {type: takeoff, height_m: 1.5}\n"
+      "  - {type: wall_follow, speed_m_s: 1.0, distance_m: 16}\n"
+      "  - {type: local_hover, duration_s: 2}\n";
+  const FlyResult r = fly(parseFlyMission(text, kDir + "/dusty_wall_follow.yaml"));
+  EXPECT_FALSE(r.crashed);
+  ASSERT_EQ(r.segments.size(), 3u);
+  const SegmentResult& wf = r.segments[1];
+  EXPECT_TRUE(wf.completed);
+  EXPECT_EQ(wf.local_status, "Following");  // it ended on its distance, never stopped
+  double max_dust = 0.0, max_offset = 0.0, min_speed_in_dust = 1e9;
+  for (const StateRow& row : r.rows) {
+    if (row.segment != 1 || row.t_s < wf.start_s + 3.0) continue;
+    max_dust = std::max(max_dust, row.dust_density);
+    max_offset = std::max(max_offset, std::abs(tunnelOffset(worldXy(row))));
+    if (row.dust_density > 0.5) {
+      min_speed_in_dust = std::min(min_speed_in_dust, row.v_true.head<2>().norm());
+    }
+  }
+  std::printf(
+      "wall_follow in dust: max density %.2f, max offset %.3f m, min speed in it %.2f m/s\n",
+      max_dust, max_offset, min_speed_in_dust);
+  ASSERT_GT(max_dust, 0.6) << "the vehicle should have flown through the cloud";
+  EXPECT_GT(min_speed_in_dust, 0.7);
+  EXPECT_LT(max_offset, 0.3);
+}
+
 }  // namespace
 }  // namespace hero::fly
