@@ -14,8 +14,6 @@ namespace {
 constexpr int kBrickShift = 3;  // 8 voxels per brick edge
 constexpr int kBrickEdge = 1 << kBrickShift;
 constexpr int kKeyOffset = 32768;  // octomap key of voxel index 0 (tree_max_val)
-constexpr std::uint64_t kColumn0 = 0x0101010101010101ULL;  // x = 0 of every row
-constexpr std::uint64_t kColumn7 = 0x8080808080808080ULL;  // x = 7
 // Conservative slack for the stamp's comparisons, in voxel units.
 constexpr double kSlack = 1e-9;
 
@@ -39,9 +37,16 @@ ClearanceGrid::ClearanceGrid(const octomap::OcTree& tree, const CollisionWorldPa
       sphere_(params.vehicle.kind == VehicleShape::Kind::Sphere),
       reach_m_(reach_m) {
   buildStamp(params, reach_m);
-  // The region covers the bounds plus the stamp's reach and one voxel, so every blocked voxel that
-  // can touch the vehicle at an in-bounds point, and the non-blocked voxel before it on the line
-  // from that point, lie inside it.
+  for (const StampRow& r : stamp_) {
+    if (std::max({r.free_half, std::abs(r.dy), std::abs(r.dz)}) > kMaxReachVoxels) {
+      throw std::invalid_argument(
+          "CollisionWorldParams.vehicle: the grown shape reaches more than " +
+          std::to_string(kMaxReachVoxels) +
+          " map voxels; use a coarser map or set use_clearance_grid = false");
+    }
+  }
+  // The region covers the bounds plus the stamp's reach and one voxel, so every voxel that can
+  // touch the vehicle at an in-bounds point lies inside it.
   Eigen::Vector3i pad;
   for (int a = 0; a < 3; ++a)
     pad[a] = static_cast<int>(std::floor(reach_m[a] * inv_resolution_)) + 2;
@@ -104,60 +109,7 @@ ClearanceGrid::ClearanceGrid(const octomap::OcTree& tree, const CollisionWorldPa
     }
   }
 
-  // One brick of halo around bricks with free voxels, so that the blocked unknown voxels facing
-  // free space live in allocated bricks (they are stamp sources).
-  if (unknown_blocked_) {
-    std::vector<Eigen::Vector3i> halo;
-    for (int bz = 0; bz < dims_.z(); ++bz) {
-      for (int by = 0; by < dims_.y(); ++by) {
-        for (int bx = 0; bx < dims_.x(); ++bx) {
-          const std::int32_t i = brickIndex(bx, by, bz);
-          if (i < 0) continue;
-          const Mask& f = bricks_[static_cast<std::size_t>(i)].free;
-          if (std::all_of(f.begin(), f.end(), [](std::uint64_t w) { return w == 0; })) continue;
-          static constexpr int kFaces[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
-                                               {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
-          for (const auto& d : kFaces) halo.emplace_back(bx + d[0], by + d[1], bz + d[2]);
-        }
-      }
-    }
-    for (const Eigen::Vector3i& b : halo) {
-      if ((b.array() < 0).any() || (b.array() >= dims_.array()).any()) continue;
-      brickAt(origin_ + b * kBrickEdge);
-    }
-  }
-
-  for (Brick& b : bricks_) b.sure_free = nonBlocked(b);
-
-  // Surface voxels: blocked, with a non-blocked face neighbour (inside this brick or across a
-  // face).
-  for (int bz = 0; bz < dims_.z(); ++bz) {
-    for (int by = 0; by < dims_.y(); ++by) {
-      for (int bx = 0; bx < dims_.x(); ++bx) {
-        const std::int32_t i = brickIndex(bx, by, bz);
-        if (i < 0) continue;
-        const Mask n = nonBlocked(bricks_[static_cast<std::size_t>(i)]);
-        const Mask nx0 = nonBlockedAt(bx - 1, by, bz), nx1 = nonBlockedAt(bx + 1, by, bz);
-        const Mask ny0 = nonBlockedAt(bx, by - 1, bz), ny1 = nonBlockedAt(bx, by + 1, bz);
-        const Mask nz0 = nonBlockedAt(bx, by, bz - 1), nz1 = nonBlockedAt(bx, by, bz + 1);
-        for (int z = 0; z < kBrickEdge; ++z) {
-          std::uint64_t near = ((n[z] << 1) & ~kColumn0) | ((n[z] >> 1) & ~kColumn7) |
-                               ((nx0[z] & kColumn7) >> 7) | ((nx1[z] & kColumn0) << 7) |
-                               (n[z] << 8) | (n[z] >> 8) | (ny0[z] >> 56) | (ny1[z] << 56);
-          near |= (z > 0) ? n[z - 1] : nz0[kBrickEdge - 1];
-          near |= (z < kBrickEdge - 1) ? n[z + 1] : nz1[0];
-          std::uint64_t surface = near & ~n[z];
-          while (surface != 0) {
-            const int bit = std::countr_zero(surface);
-            surface &= surface - 1;
-            stamp(origin_ + Eigen::Vector3i(bx * kBrickEdge + (bit & 7),
-                                            by * kBrickEdge + (bit >> 3), bz * kBrickEdge + z));
-            ++surface_voxels_;
-          }
-        }
-      }
-    }
-  }
+  computeSure();
 }
 
 void ClearanceGrid::buildStamp(const CollisionWorldParams& params, const Eigen::Vector3d& reach_m) {
@@ -222,21 +174,6 @@ ClearanceGrid::Mask ClearanceGrid::nonBlocked(const Brick& b) const {
   return m;
 }
 
-ClearanceGrid::Mask ClearanceGrid::nonBlockedAt(int bx, int by, int bz) const {
-  Mask m;
-  // Outside the region: taken as blocked (the region's padding makes them irrelevant).
-  if (bx < 0 || by < 0 || bz < 0 || bx >= dims_.x() || by >= dims_.y() || bz >= dims_.z()) {
-    m.fill(0);
-    return m;
-  }
-  const std::int32_t i = brickIndex(bx, by, bz);
-  if (i < 0) {
-    m.fill(unknown_blocked_ ? 0 : ~std::uint64_t{0});
-    return m;
-  }
-  return nonBlocked(bricks_[static_cast<std::size_t>(i)]);
-}
-
 void ClearanceGrid::fillBox(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, bool occupied) {
   const Eigen::Vector3i region_hi = origin_ + dims_ * kBrickEdge - Eigen::Vector3i::Ones();
   const Eigen::Vector3i a = lo.cwiseMax(origin_) - origin_;
@@ -259,41 +196,6 @@ void ClearanceGrid::fillBox(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi
   }
 }
 
-void ClearanceGrid::stamp(const Eigen::Vector3i& v) {
-  for (const StampRow& r : stamp_) {
-    applyRun(v.x() - r.free_half, v.x() + r.free_half, v.y() + r.dy, v.z() + r.dz, false);
-    if (r.blocked_half >= 0) {
-      applyRun(v.x() - r.blocked_half, v.x() + r.blocked_half, v.y() + r.dy, v.z() + r.dz, true);
-    }
-  }
-}
-
-void ClearanceGrid::applyRun(int x0, int x1, int y, int z, bool set_blocked) {
-  const int ly = y - origin_.y(), lz = z - origin_.z();
-  if (ly < 0 || lz < 0 || ly >= dims_.y() * kBrickEdge || lz >= dims_.z() * kBrickEdge) return;
-  int lx = std::max(x0 - origin_.x(), 0);
-  const int lx_end = std::min(x1 - origin_.x(), dims_.x() * kBrickEdge - 1);
-  const int by = ly >> kBrickShift, bz = lz >> kBrickShift;
-  const int shift = 8 * (ly & (kBrickEdge - 1));
-  const std::size_t word = static_cast<std::size_t>(lz & (kBrickEdge - 1));
-  while (lx <= lx_end) {
-    const int bx = lx >> kBrickShift;
-    const int run_end = std::min(lx_end, lx | (kBrickEdge - 1));
-    const std::int32_t i = brickIndex(bx, by, bz);
-    if (i >= 0) {
-      const int a = lx & (kBrickEdge - 1), b = run_end & (kBrickEdge - 1);
-      const std::uint64_t bits = (((std::uint64_t{1} << (b - a + 1)) - 1) << a) << shift;
-      Brick& brick = bricks_[static_cast<std::size_t>(i)];
-      if (set_blocked) {
-        brick.sure_blocked[word] |= bits;
-      } else {
-        brick.sure_free[word] &= ~bits;
-      }
-    }
-    lx = run_end + 1;
-  }
-}
-
 ClearanceGrid::Answer ClearanceGrid::classify(const Eigen::Vector3d& p) const {
   const Eigen::Vector3i l = voxelOf(p, inv_resolution_) - origin_;
   if ((l.array() < 0).any() || (l.array() >= dims_.array() * kBrickEdge).any()) {
@@ -313,23 +215,29 @@ ClearanceGrid::Answer ClearanceGrid::classify(const Eigen::Vector3d& p) const {
   return Answer::Unsure;
 }
 
-bool ClearanceGrid::blockedRun(int x0, int x1, int y, int z, std::uint64_t& bits) const {
+std::uint64_t ClearanceGrid::blockedBits(int x0, int n, int y, int z) const {
   const int ly = y - origin_.y(), lz = z - origin_.z();
-  int lx = x0 - origin_.x();
-  const int lx_end = x1 - origin_.x();
-  if (x1 - x0 >= 64) return false;
-  if (ly < 0 || lz < 0 || lx < 0 || ly >= dims_.y() * kBrickEdge || lz >= dims_.z() * kBrickEdge ||
-      lx_end >= dims_.x() * kBrickEdge) {
-    return false;
-  }
+  const std::uint64_t all = (n >= 64) ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  if (ly < 0 || lz < 0 || ly >= dims_.y() * kBrickEdge || lz >= dims_.z() * kBrickEdge) return all;
   const int by = ly >> kBrickShift, bz = lz >> kBrickShift;
   const int shift = 8 * (ly & (kBrickEdge - 1));
   const std::size_t word = static_cast<std::size_t>(lz & (kBrickEdge - 1));
-  bits = 0;
+  const int x_limit = dims_.x() * kBrickEdge;
+  std::uint64_t bits = 0;
+  int lx = x0 - origin_.x();
+  const int lx_end = lx + n - 1;
   int out = 0;
   while (lx <= lx_end) {
+    if (lx < 0 || lx >= x_limit) {  // outside the region: blocked
+      const int run_end = (lx < 0) ? std::min(lx_end, -1) : lx_end;
+      const int m = run_end - lx + 1;
+      bits |= ((m >= 64) ? ~std::uint64_t{0} : ((std::uint64_t{1} << m) - 1)) << out;
+      out += m;
+      lx = run_end + 1;
+      continue;
+    }
     const int run_end = std::min(lx_end, lx | (kBrickEdge - 1));
-    const int a = lx & (kBrickEdge - 1), n = run_end - lx + 1;
+    const int a = lx & (kBrickEdge - 1), m = run_end - lx + 1;
     const std::int32_t i = brickIndex(lx >> kBrickShift, by, bz);
     std::uint64_t row;
     if (i < 0) {
@@ -338,11 +246,94 @@ bool ClearanceGrid::blockedRun(int x0, int x1, int y, int z, std::uint64_t& bits
       const Brick& b = bricks_[static_cast<std::size_t>(i)];
       row = ((unknown_blocked_ ? ~b.free[word] : b.occupied[word]) >> shift) & 0xFF;
     }
-    bits |= ((row >> a) & ((std::uint64_t{1} << n) - 1)) << out;
-    out += n;
+    bits |= ((row >> a) & ((std::uint64_t{1} << m) - 1)) << out;
+    out += m;
     lx = run_end + 1;
   }
+  return bits;
+}
+
+bool ClearanceGrid::blockedRun(int x0, int x1, int y, int z, std::uint64_t& bits) const {
+  if (x1 - x0 >= 64) return false;
+  const int ly = y - origin_.y(), lz = z - origin_.z();
+  if (ly < 0 || lz < 0 || x0 < origin_.x() || ly >= dims_.y() * kBrickEdge ||
+      lz >= dims_.z() * kBrickEdge || x1 - origin_.x() >= dims_.x() * kBrickEdge) {
+    return false;
+  }
+  bits = blockedBits(x0, x1 - x0 + 1, y, z);
   return true;
+}
+
+void ClearanceGrid::computeSure() {
+  // Per brick, the blocked voxels around it (the brick grown by the stamp's reach) as x-rows of a
+  // local block, dilated along x once per run half-width; a cell is not sure-free when a blocked
+  // voxel lies in one of the stamp's rows around it, and sure-blocked when one lies in a row's
+  // blocked run (the stamp is symmetric).
+  int kx = 0, ky = 0, kz = 0, max_half = 0;
+  for (const StampRow& r : stamp_) {
+    kx = std::max(kx, r.free_half);
+    ky = std::max(ky, std::abs(r.dy));
+    kz = std::max(kz, std::abs(r.dz));
+    max_half = std::max(max_half, r.free_half);
+  }
+  const int width = kBrickEdge + 2 * kx, rows_y = kBrickEdge + 2 * ky, rows_z = kBrickEdge + 2 * kz;
+  const std::size_t plane = static_cast<std::size_t>(rows_y) * static_cast<std::size_t>(rows_z);
+  std::vector<std::uint64_t> dilated(plane * static_cast<std::size_t>(max_half + 1));
+  const auto at = [&](int half, int lz, int ly) -> std::uint64_t& {
+    return dilated[static_cast<std::size_t>(half) * plane +
+                   static_cast<std::size_t>(lz) * static_cast<std::size_t>(rows_y) +
+                   static_cast<std::size_t>(ly)];
+  };
+  for (int bz = 0; bz < dims_.z(); ++bz) {
+    for (int by = 0; by < dims_.y(); ++by) {
+      for (int bx = 0; bx < dims_.x(); ++bx) {
+        const std::int32_t i = brickIndex(bx, by, bz);
+        if (i < 0) continue;
+        Brick& brick = bricks_[static_cast<std::size_t>(i)];
+        const Mask open = nonBlocked(brick);
+        if (std::all_of(open.begin(), open.end(), [](std::uint64_t w) { return w == 0; })) continue;
+        const Eigen::Vector3i first = origin_ + Eigen::Vector3i(bx, by, bz) * kBrickEdge;
+        bool any_blocked = false;
+        for (int lz = 0; lz < rows_z; ++lz) {
+          for (int ly = 0; ly < rows_y; ++ly) {
+            const std::uint64_t b =
+                blockedBits(first.x() - kx, width, first.y() - ky + ly, first.z() - kz + lz);
+            at(0, lz, ly) = b;
+            any_blocked |= b != 0;
+          }
+        }
+        if (!any_blocked) {
+          brick.sure_free = open;
+          continue;
+        }
+        ++mixed_bricks_;
+        for (int h = 1; h <= max_half; ++h) {
+          for (int lz = 0; lz < rows_z; ++lz) {
+            for (int ly = 0; ly < rows_y; ++ly) {
+              const std::uint64_t b = at(0, lz, ly);
+              at(h, lz, ly) = at(h - 1, lz, ly) | (b << h) | (b >> h);
+            }
+          }
+        }
+        for (int z = 0; z < kBrickEdge; ++z) {
+          std::uint64_t sure_free = 0, sure_blocked = 0;
+          for (int y = 0; y < kBrickEdge; ++y) {
+            std::uint64_t near = 0, touching = 0;
+            for (const StampRow& r : stamp_) {
+              const int lz = z + kz + r.dz, ly = y + ky + r.dy;
+              near |= at(r.free_half, lz, ly);
+              if (r.blocked_half >= 0) touching |= at(r.blocked_half, lz, ly);
+            }
+            sure_free |= ((~near >> kx) & 0xFF) << (8 * y);
+            sure_blocked |= ((touching >> kx) & 0xFF) << (8 * y);
+          }
+          brick.sure_free[static_cast<std::size_t>(z)] =
+              sure_free & open[static_cast<std::size_t>(z)];
+          brick.sure_blocked[static_cast<std::size_t>(z)] = sure_blocked;
+        }
+      }
+    }
+  }
 }
 
 ClearanceGrid::Answer ClearanceGrid::resolve(const Eigen::Vector3d& p) const {

@@ -108,7 +108,7 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const octomap::OcTree> snapshot,
     grid_ = std::make_unique<ClearanceGrid>(*tree_, params_, bounds_, reach_m_);
     stats_.grid_bricks = grid_->bricks();
     stats_.grid_bytes = grid_->bytes();
-    stats_.surface_voxels = grid_->surfaceVoxels();
+    stats_.mixed_bricks = grid_->mixedBricks();
   }
 }
 

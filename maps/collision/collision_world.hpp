@@ -67,9 +67,9 @@ void validate(const CollisionWorldParams& params);
 
 // What the snapshot build made (for logs and benchmarks).
 struct CollisionWorldStats {
-  std::size_t grid_bricks = 0;     // allocated 8x8x8-voxel bricks of the clearance grid
-  std::size_t grid_bytes = 0;      // memory of the clearance grid
-  std::size_t surface_voxels = 0;  // blocked voxels next to non-blocked ones (the stamp sources)
+  std::size_t grid_bricks = 0;   // allocated 8x8x8-voxel bricks of the clearance grid
+  std::size_t grid_bytes = 0;    // memory of the clearance grid
+  std::size_t mixed_bricks = 0;  // bricks with both open cells and blocked voxels within reach
 };
 
 class ClearanceGrid;

@@ -42,9 +42,10 @@ struct GlobalPlannerParams {
   GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
   double time_budget_s = 0.5;          // wall time for planning + simplification, (0, 60]
   double validity_resolution_m = 0.1;  // longest unchecked step along a motion, > 0
-  // Longest tree edge of the RRT family (RRTConnect, InformedRRTstar), > 0. A few tunnel widths:
-  // longer edges mostly end in rock at mine scale.
-  double range_m = 4.0;
+  // Longest tree edge of the RRT family (RRTConnect, InformedRRTstar), > 0. Short edges grow
+  // along tunnels and through doors; long ones mostly end in rock (docs/global_planner.md has the
+  // measured trade-off).
+  double range_m = 1.0;
   bool simplify = true;         // reduceVertices + shortcutPath (RRTConnect; always re-checked)
   bool smooth_bspline = false;  // also smoothBSpline (more vertices, rounder corners)
   std::uint32_t seed = 1;       // per-plan sampler and simplifier seed

@@ -193,7 +193,7 @@ TEST(CollisionWorld, ClearanceGridAnswersEqualTheExactTest) {
     EXPECT_GT(free, 300u) << v;  // both answers were exercised
     EXPECT_GT(blocked, 300u) << v;
     EXPECT_GT(world.stats().grid_bricks, 0u);
-    EXPECT_GT(world.stats().surface_voxels, 0u);
+    EXPECT_GT(world.stats().mixed_bricks, 0u);
   }
 }
 
