@@ -11,6 +11,7 @@ namespace hero::sim {
 namespace {
 
 constexpr int kBlocksPerSide = OccupancyGrid::kBrickCells / OccupancyGrid::kBlockCells;
+constexpr int kDistanceBits = 15;  // of a distance_ byte: the cell's chessboard distance
 
 int blockIndex(int lx, int ly, int lz) {
   return (lx >> 2) + kBlocksPerSide * ((ly >> 2) + kBlocksPerSide * (lz >> 2));
@@ -341,7 +342,6 @@ void OccupancyGrid::buildStretches() {
   constexpr int kWindow = kBrickCells + 2 * kMaxStretch;
   constexpr int kFirst = kBrickCells - kMaxStretch;  // window start in the lower neighbour brick
   const int nx = bricks_[0], ny = bricks_[1], nz = bricks_[2];
-  stretch_.assign(distance_.size(), 0);
   int value[kWindow], stack[kWindow], up[kBrickCells], down[kBrickCells];
   std::uint8_t best[kBrickCells * kBrickCells * kBrickCells];
   for (int bz = 0; bz < nz; ++bz) {
@@ -382,7 +382,7 @@ void OccupancyGrid::buildStretches() {
                   const std::uint8_t* cells = &distance_[static_cast<std::size_t>(q) * 64];
                   for (int i = begin; i < end; ++i) {
                     l[a] = i;
-                    at[i - begin] = cells[cellIndex(l[0], l[1], l[2])];
+                    at[i - begin] = cells[cellIndex(l[0], l[1], l[2])] & kDistanceBits;
                   }
                 }
               };
@@ -411,15 +411,18 @@ void OccupancyGrid::buildStretches() {
               }
               for (int i = 0; i < kBrickCells; ++i) {
                 if (value[kMaxStretch + i] == 0) continue;
-                const int e = std::min({up[i], down[i], kMaxStretch});
+                const int e = std::min(up[i], down[i]);
+                int level = 3;
+                while (kStretchCells[level] > e) --level;
                 l[a] = i;
                 std::uint8_t& cell = best[cellIndex(l[0], l[1], l[2])];
-                if (e > (cell & 63)) cell = static_cast<std::uint8_t>(e | (a << 6));
+                if (level > cell >> 6) cell = static_cast<std::uint8_t>(level << 6 | a << 4);
               }
             }
           }
         }
-        std::copy(best, best + 4096, &stretch_[static_cast<std::size_t>(state) * 64]);
+        std::uint8_t* cells = &distance_[static_cast<std::size_t>(state) * 64];
+        for (int i = 0; i < 4096; ++i) cells[i] = static_cast<std::uint8_t>(cells[i] | best[i]);
       }
     }
   }
@@ -479,8 +482,7 @@ Eigen::Vector3d OccupancyGrid::maxCorner() const {
 
 std::size_t OccupancyGrid::memoryBytes() const {
   return brick_.size() * sizeof(std::int32_t) + masks_.size() * sizeof(std::uint64_t) +
-         (floor_column_.size() + floor_cell_.size()) * sizeof(std::int32_t) + distance_.size() +
-         stretch_.size();
+         (floor_column_.size() + floor_cell_.size()) * sizeof(std::int32_t) + distance_.size();
 }
 
 bool OccupancyGrid::cellFree(int x, int y, int z) const {
@@ -546,19 +548,21 @@ int OccupancyGrid::beginRay(const Eigen::Vector3d& origin, const Eigen::Vector3d
   return kWalking;
 }
 
-// The free cube around cell c (from the chessboard distances), in cells, hi exclusive; false when
-// c is rock.
+// The free box around cell c (its chessboard distance's cube, stretched along the cell's axis, or
+// a free brick grown by its reach), in cells, hi exclusive; false when c is rock.
 inline bool OccupancyGrid::freeCube(const int c[3], int lo[3], int hi[3]) const {
   const std::int32_t state =
       brick_[(static_cast<std::size_t>(c[2] >> 4) * bricks_[1] + (c[1] >> 4)) * bricks_[0] +
              (c[0] >> 4)];
   // Branch-free over mixed and free bricks (which alternate unpredictably along a ray): a cell of
   // a mixed brick with distance k is the centre of a free cube of 2k - 1 cells; a free brick is
-  // free `reach` cells beyond it. distance_[0] stands in for the cell of a free brick.
+  // free `reach` cells beyond it. distance_[0] stands in for the cell of a free brick (its distance
+  // and stretch are not used).
   const bool mixed = state >= 0;
   const std::size_t cell =
       mixed ? static_cast<std::size_t>(state) * 64 + cellIndex(c[0] & 15, c[1] & 15, c[2] & 15) : 0;
-  const int k = distance_[cell];
+  const int packed = distance_[cell];
+  const int k = packed & kDistanceBits;
   if (state == kRock || (mixed && k == 0)) return false;
   const int reach = mixed ? k - 1 : kFree - state;
   const int span = mixed ? 0 : kBrickCells - 1;
@@ -567,8 +571,8 @@ inline bool OccupancyGrid::freeCube(const int c[3], int lo[3], int hi[3]) const 
     hi[a] = (c[a] | span) + 1 + reach;
   }
   // A mixed cell's cube, stretched along the cell's axis.
-  const int stretch = mixed ? stretch_[cell] : 0;
-  const int axis = stretch >> 6, e = stretch & 63;
+  const int stretch = mixed ? packed : 0;
+  const int axis = (stretch >> 4) & 3, e = kStretchCells[stretch >> 6];
   lo[axis] -= e;
   hi[axis] += e;
   return true;
@@ -637,7 +641,8 @@ bool OccupancyGrid::boxFree(const int lo[3], const int hi[3]) const {
           continue;
         }
         const int k = distance_[static_cast<std::size_t>(state) * 64 +
-                                cellIndex(c[0] & 15, c[1] & 15, c[2] & 15)];
+                                cellIndex(c[0] & 15, c[1] & 15, c[2] & 15)] &
+                      kDistanceBits;
         if (k == 0) return false;
         c[r] += k;  // the cells up to k - 1 further along the row are within k - 1 of this one
       }

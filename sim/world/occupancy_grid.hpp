@@ -26,8 +26,9 @@ class OccupancyGrid {
   static constexpr int kBlockCells = 4;
   // Cap of the per-cell chessboard distances (cells); within a mixed brick they are at most 15.
   static constexpr int kMaxCellDistance = 16;
-  // Cap of the per-cell stretch of a free cube along its axis (cells on each side).
-  static constexpr int kMaxStretch = 15;
+  // The stretches a cell's free cube can have along its axis (cells on each side), 2 bits per cell.
+  static constexpr int kStretchCells[4] = {0, 1, 4, 15};
+  static constexpr int kMaxStretch = kStretchCells[3];
 
   // Builds the grid over [min_m, max_m] (min is snapped down to whole bricks, max up).
   OccupancyGrid(const std::vector<MineShape>& shapes, const Eigen::Vector3d& min_m,
@@ -107,14 +108,12 @@ class OccupancyGrid {
   std::vector<std::int32_t> brick_;
   std::vector<std::uint64_t> masks_;  // 64 words per mixed brick; bit set = free cell
   // 4096 bytes per mixed brick (at 64 x its mask index), ordered like the mask bits (block by
-  // block, so one 4^3 block fills one cache line): each cell's chessboard distance to the nearest
-  // rock cell, 0 for rock (at most 15 in a brick that holds rock).
+  // block, so one 4^3 block fills one cache line), one per cell: bits 0-3 its chessboard distance k
+  // to the nearest rock cell (0 for rock, at most 15 in a brick that holds rock); bits 4-5 an axis
+  // and bits 6-7 a stretch level, kStretchCells[level] = e, such that the e cells on either side of
+  // it along that axis all have distances of at least k, so the box spanned by the cubes of 2k - 1
+  // cells around all of them is free (the axis with the longest stretch; level 0 when none).
   std::vector<std::uint8_t> distance_;
-  // Parallel to distance_: for a free cell of distance k, axis a (bits 6-7) and a stretch e (bits
-  // 0-5, at most kMaxStretch) such that the e cells on either side of it along a all have distances
-  // of at least k, so the box of the cubes of 2k - 1 cells around all of them is free. The axis is
-  // the one with the longest stretch (0 for rock cells and cells that cannot stretch).
-  std::vector<std::uint8_t> stretch_;
   // Floor map: per column of bricks, kRock when it holds no free cell, else the index of its 16 x
   // 16 entries in floor_cell_ (x fastest): the z index of the column's lowest free cell, or -1.
   std::vector<std::int32_t> floor_column_;
