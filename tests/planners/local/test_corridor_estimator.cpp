@@ -124,6 +124,24 @@ TEST(CorridorEstimator, BesideASideAlcoveTheAxisAndTheOtherWallHold) {
   (void)normal;
 }
 
+// Approaching the junction j1 (250, 0, -6; a 3.5 m column where the north and south branches
+// leave at about +-50 deg): the adit's own walls still give its axis, not a branch's.
+TEST(CorridorEstimator, ApproachingAJunctionTheAxisStaysTheTunnels) {
+  const sim::MineWorld& w = world("mine_entrance");
+  ScanRig rig(w);
+  CorridorEstimator est;
+  const double bearing = std::atan2(-5.0, 130.0);
+  const Eigen::Vector2d along(std::cos(bearing), std::sin(bearing));
+  for (double before : {12.0, 8.0, 6.0}) {
+    const Eigen::Vector2d xy = Eigen::Vector2d(250.0, 0.0) - before * along;
+    const double z = w.floorHeightAt(xy.x(), xy.y()) + 1.5;
+    const Eigen::Isometry3d T = bodyPose({xy.x(), xy.y(), z}, bearing - 4.0 * kDeg);
+    const CorridorEstimate c = est.estimate(rig.scan(T), rig.extrinsic(), stateAt(T));
+    ASSERT_TRUE(c.valid) << c.reason << " " << before << " m before the junction";
+    EXPECT_LT(axisError(c.axis_rad, 4.0 * kDeg), 3.0 * kDeg) << before << " m before";
+  }
+}
+
 TEST(CorridorEstimator, FreeDistanceAheadAndTheDeadEndAtTheClosedStart) {
   ScanRig rig(world("test_tunnel"));
   CorridorEstimator est;
