@@ -55,13 +55,16 @@ UniformPair uniforms(std::uint64_t bits) {
 
 // Casts a scan in chunks of kChunkRays consecutive beams on the caller's thread and the workers:
 // each thread takes the next chunk from a shared counter until none is left (small chunks keep the
-// wait for a slow thread's last chunk short on a loaded host). The workers sleep on `generation_`
-// between scans; the caller sleeps on `busy_` until the last worker is done.
+// wait for a slow thread's last chunk short on a loaded host). A thread that casts a chunk once the
+// caller has drawn the scan's random bits also finishes it (noise and effects, LidarModel::
+// finishBeams); the caller finishes the chunks cast before that at the end. The workers sleep on
+// `generation_` between scans; the caller sleeps on `busy_` until the last worker is done.
 class LidarModel::ChunkCaster {
  public:
   static constexpr std::size_t kChunkRays = 360;
 
-  ChunkCaster(const MineWorld& world, int workers) : world_(world) {
+  ChunkCaster(const MineWorld& world, const LidarModel& model, std::size_t beams, int workers)
+      : world_(world), model_(model), finished_((beams + kChunkRays - 1) / kChunkRays, 0) {
     threads_.reserve(static_cast<std::size_t>(workers));
     for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
   }
@@ -74,29 +77,41 @@ class LidarModel::ChunkCaster {
   ChunkCaster(const ChunkCaster&) = delete;
   ChunkCaster& operator=(const ChunkCaster&) = delete;
 
-  // ranges_m[i] = castRays' range of R * directions[i] (written to world_directions[i]). The
-  // caller runs `overlap` once the workers are casting, then casts chunks itself.
-  template <typename Overlap>
+  // ranges_m[i] = castRays' range of R * directions[i] (written to world_directions[i]), then
+  // finished by model_.finishBeams. The caller runs `draw` (which must fill the beams' random bits)
+  // once the workers are casting, then casts and finishes chunks itself.
+  template <typename Draw>
   void cast(const Eigen::Vector3d& origin, const Eigen::Matrix3d& R,
             std::span<const Eigen::Vector3d> directions,
             std::span<Eigen::Vector3d> world_directions, double max_range_m,
-            std::span<float> ranges_m, Overlap&& overlap) {
+            std::span<float> ranges_m, Draw&& draw) {
     start_ = world_.scanStart(origin);
     R_ = R;
     directions_ = directions;
     world_directions_ = world_directions;
     ranges_m_ = ranges_m;
     max_range_m_ = max_range_m;
+    std::fill(finished_.begin(), finished_.end(), std::uint8_t{0});
+    bits_ready_.store(false);
     next_chunk_.store(0);
     busy_.store(static_cast<unsigned>(threads_.size()));
     generation_.fetch_add(1);
     generation_.notify_all();
-    overlap();
+    draw();
+    bits_ready_.store(true, std::memory_order_release);
     castChunks();
     for (unsigned busy = busy_.load(); busy != 0; busy = busy_.load()) busy_.wait(busy);
+    const std::size_t n = directions_.size();
+    for (std::size_t chunk = 0; chunk * kChunkRays < n; ++chunk) {
+      if (!finished_[chunk]) finish(chunk);
+    }
   }
 
  private:
+  void finish(std::size_t chunk) {
+    const std::size_t first = chunk * kChunkRays;
+    model_.finishBeams(first, std::min(kChunkRays, directions_.size() - first), ranges_m_);
+  }
   void castChunks() {
     const std::size_t n = directions_.size();
     for (std::size_t chunk = next_chunk_.fetch_add(1); chunk * kChunkRays < n;
@@ -106,6 +121,10 @@ class LidarModel::ChunkCaster {
         world_directions_[i] = R_ * directions_[i];
       world_.castRays(start_, world_directions_.subspan(first, count), max_range_m_,
                       ranges_m_.subspan(first, count));
+      if (bits_ready_.load(std::memory_order_acquire)) {
+        finish(chunk);
+        finished_[chunk] = 1;
+      }
     }
   }
   void work() {
@@ -120,6 +139,7 @@ class LidarModel::ChunkCaster {
   }
 
   const MineWorld& world_;
+  const LidarModel& model_;
   // The scan being cast: written by cast() before it bumps generation_, read by the workers after.
   OccupancyGrid::ScanStart start_;
   Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
@@ -127,6 +147,9 @@ class LidarModel::ChunkCaster {
   std::span<Eigen::Vector3d> world_directions_;
   std::span<float> ranges_m_;
   double max_range_m_ = 0.0;
+  // Per chunk: finished by the thread that cast it (read by the caller once busy_ is 0).
+  std::vector<std::uint8_t> finished_;
+  std::atomic<bool> bits_ready_{false};  // the caller has drawn beam_bits_ for this scan
   std::atomic<std::size_t> next_chunk_{0};
   std::atomic<unsigned> generation_{0};
   std::atomic<unsigned> busy_{0};
@@ -179,7 +202,8 @@ LidarModel::LidarModel(const MineWorld& world, LidarParams params, std::uint64_t
   for (double& v : normal_table_) sum_sq += (v - mean) * (v - mean);
   const double scale = 1.0 / std::sqrt(sum_sq / kNormalTableSize);
   for (double& v : normal_table_) v = (v - mean) * scale;
-  caster_ = std::make_unique<ChunkCaster>(world_, params_.cast_threads - 1);
+  caster_ =
+      std::make_unique<ChunkCaster>(world_, *this, directions_.size(), params_.cast_threads - 1);
 }
 
 LidarModel::~LidarModel() = default;
@@ -195,35 +219,36 @@ void LidarModel::scan(const Eigen::Isometry3d& T_world_body, TimeUs stamp_us,
   out.range_m.resize(directions_.size());
 
   const double dust = dustDensity(env.dust_density);
-  const double p_near = dust * params_.dust_near_return_probability;
+  effects_.p_near = dust * params_.dust_near_return_probability;
   // Dropouts that do not depend on the range: clear-air ones and the dust's.
-  const double keep_any =
+  effects_.keep_any =
       (1.0 - params_.invalid_return_probability) * (1.0 - dust * params_.dust_dropout_probability);
-  const bool random_effects = p_near > 0.0 || keep_any < 1.0;
-  const double attenuation_per_m = dust / params_.dust_visibility_m;
-  constexpr float kNoReturn = std::numeric_limits<float>::quiet_NaN();
+  effects_.random = effects_.p_near > 0.0 || effects_.keep_any < 1.0;
+  effects_.attenuation_per_m = dust / params_.dust_visibility_m;
 
   // The beams' draws do not depend on the ranges: the caller takes them while the workers cast.
   caster_->cast(out.T_world_lidar.translation(), out.T_world_lidar.linear(), directions_,
                 world_directions_, params_.max_range_m, out.range_m, [this] {
                   for (std::uint64_t& bits : beam_bits_) bits = rng_();
                 });
-  for (std::size_t i = 0; i < directions_.size(); ++i) {
+}
+
+void LidarModel::finishBeams(std::size_t first, std::size_t count, std::span<float> range_m) const {
+  constexpr float kNoReturn = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = first; i < first + count; ++i) {
     const std::uint64_t bits = beam_bits_[i];
-    double range_m =
-        out.range_m[i] +
-        params_.range_noise_std_m * normal_table_[bits & (kNormalTableSize - 1)];  // NaN stays
-    if (random_effects) {
+    double r = range_m[i] + params_.range_noise_std_m *
+                                normal_table_[bits & (kNormalTableSize - 1)];  // NaN stays
+    if (effects_.random) {
       const UniformPair u = uniforms(bits);
-      const double keep = range_m > params_.dust_near_range_max_m && attenuation_per_m > 0.0
-                              ? keep_any * std::exp(-attenuation_per_m * range_m)
-                              : keep_any;
-      range_m = dustAndDropouts(range_m, u.a, u.b, p_near, keep, params_.min_range_m,
-                                params_.dust_near_range_max_m);
+      const double keep = r > params_.dust_near_range_max_m && effects_.attenuation_per_m > 0.0
+                              ? effects_.keep_any * std::exp(-effects_.attenuation_per_m * r)
+                              : effects_.keep_any;
+      r = dustAndDropouts(r, u.a, u.b, effects_.p_near, keep, params_.min_range_m,
+                          params_.dust_near_range_max_m);
     }
-    out.range_m[i] = range_m >= params_.min_range_m && range_m <= params_.max_range_m
-                         ? static_cast<float>(range_m)
-                         : kNoReturn;
+    range_m[i] =
+        r >= params_.min_range_m && r <= params_.max_range_m ? static_cast<float>(r) : kNoReturn;
   }
 }
 

@@ -24,8 +24,10 @@
 // workers the model starts once and keeps asleep between scans), which take chunks of 360
 // consecutive beams in turn from a shared counter. Every ray is cast on its own
 // (MineWorld::castRays) and writes only its own range; the caller draws the beams' random bits in
-// beam order (while the workers cast) and applies noise and effects after the cast, so a scan is
-// bit-for-bit the same for any cast_threads and any scheduling. Not thread-safe (it owns its RNG);
+// beam order (while the workers cast), and a beam's noise and effects, a pure function of its
+// range and its bits, are applied by whichever thread casts its chunk once the bits are drawn (by
+// the caller after the cast for the chunks cast before), so a scan is bit-for-bit the same for any
+// cast_threads and any scheduling. Not thread-safe (it owns its RNG);
 // scan() allocates only on the first call with a given `out`.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -33,6 +35,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "estimation/time.hpp"
@@ -99,7 +102,17 @@ class LidarModel {
   const LidarParams& params() const { return params_; }
 
  private:
-  class ChunkCaster;  // the worker threads and the shared ring counter
+  class ChunkCaster;  // the worker threads and the shared chunk counter
+  // This scan's effects, the same for every beam: set by scan() before the cast.
+  struct ScanEffects {
+    double p_near = 0.0;    // probability of a dust return
+    double keep_any = 1.0;  // probability of no range-independent dropout
+    double attenuation_per_m = 0.0;
+    bool random = false;  // any random effect at all
+  };
+  // Noise and effects of beams [first, first + count) from their cast ranges and beam_bits_, in
+  // place; a pure function of those, so any thread may run it for its chunk.
+  void finishBeams(std::size_t first, std::size_t count, std::span<float> range_m) const;
 
   const MineWorld& world_;
   LidarParams params_;
@@ -108,6 +121,7 @@ class LidarModel {
   std::vector<std::uint64_t> beam_bits_;           // each beam's draw, per scan
   std::mt19937_64 rng_;
   std::vector<double> normal_table_;  // 4096 standard normals for the range noise
+  ScanEffects effects_;
   std::unique_ptr<ChunkCaster> caster_;
 };
 
