@@ -33,10 +33,46 @@ bool probability(double p) {
 PackedKey pack(const octomap::OcTreeKey& k) {
   return packKey(k[0], k[1], k[2]);
 }
-octomap::OcTreeKey unpack(PackedKey k) {
-  return octomap::OcTreeKey(static_cast<octomap::key_type>(keyX(k)),
-                            static_cast<octomap::key_type>(keyY(k)),
-                            static_cast<octomap::key_type>(keyZ(k)));
+
+// Morton (z-order) code of a key: bit b of x, y, z at bits 3b, 3b + 1, 3b + 2, so the 3-bit group
+// b is the child index OctoMap takes at depth 15 - b, and sorting by code groups every subtree.
+std::uint64_t spreadBits(std::uint32_t v) {
+  std::uint64_t x = v & 0xFFFFu;
+  x = (x | (x << 16)) & 0x0000FF0000FFull;
+  x = (x | (x << 8)) & 0x00F00F00F00Full;
+  x = (x | (x << 4)) & 0x0C30C30C30C3ull;
+  x = (x | (x << 2)) & 0x249249249249ull;
+  return x;
+}
+std::uint32_t compactBits(std::uint64_t x) {
+  x &= 0x249249249249ull;
+  x = (x | (x >> 2)) & 0x0C30C30C30C3ull;
+  x = (x | (x >> 4)) & 0x00F00F00F00Full;
+  x = (x | (x >> 8)) & 0x0000FF0000FFull;
+  x = (x | (x >> 16)) & 0xFFFFull;
+  return static_cast<std::uint32_t>(x);
+}
+std::uint64_t morton(PackedKey k) {
+  return spreadBits(keyX(k)) | (spreadBits(keyY(k)) << 1) | (spreadBits(keyZ(k)) << 2);
+}
+octomap::OcTreeKey fromMorton(std::uint64_t m) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(compactBits(m)),
+                            static_cast<octomap::key_type>(compactBits(m >> 1)),
+                            static_cast<octomap::key_type>(compactBits(m >> 2)));
+}
+constexpr std::uint64_t kMortonMask = (std::uint64_t{1} << 48) - 1;
+constexpr std::uint64_t kHitFlag = std::uint64_t{1} << 63;
+
+// Sorts by the low 48 bits (LSD radix, 8-bit digits); `tmp` is scratch of any size.
+void radixSort48(std::vector<std::uint64_t>& v, std::vector<std::uint64_t>& tmp) {
+  tmp.resize(v.size());
+  for (int shift = 0; shift < 48; shift += 8) {
+    std::size_t count[257] = {};
+    for (std::uint64_t x : v) ++count[((x >> shift) & 0xFFu) + 1];
+    for (int i = 0; i < 256; ++i) count[i + 1] += count[i];
+    for (std::uint64_t x : v) tmp[count[(x >> shift) & 0xFFu]++] = x;
+    v.swap(tmp);
+  }
 }
 
 void applySensorModel(const OccupancyMapParams& p, octomap::OcTree& tree) {
@@ -96,6 +132,8 @@ struct OccupancyMap::Scratch {
   octomap::KeyRay ray;
   VoxelKeySet free_keys;
   VoxelKeySet occupied_keys;
+  std::vector<std::uint64_t> updates;  // Morton code | kHitFlag, sorted
+  std::vector<std::uint64_t> sort_tmp;
   // No-return beam directions (sensor frame) for an organised cloud of this layout.
   std::uint32_t directions_width = 0;
   std::uint32_t directions_height = 0;
@@ -239,17 +277,19 @@ ScanInsertStats OccupancyMap::insertScan(const pcl::PointCloud<estimation::Lidar
       hi[a] = std::max(hi[a], c[a]);
     }
   };
+  s.updates.clear();
   for (PackedKey k : s.free_keys.keys()) {
     if (s.occupied_keys.contains(k)) continue;
-    tree_->updateNode(unpack(k), false);
+    s.updates.push_back(morton(k));
     ++stats.free_voxels_updated;
     extend(k);
   }
   for (PackedKey k : s.occupied_keys.keys()) {
-    tree_->updateNode(unpack(k), true);
+    s.updates.push_back(morton(k) | kHitFlag);
     ++stats.occupied_voxels_updated;
     extend(k);
   }
+  applyUpdates(s.updates, s.sort_tmp);
   if (stats.free_voxels_updated + stats.occupied_voxels_updated > 0) {
     const double half = 0.5 * params_.resolution_m;
     const octomap::point3d a = tree_->keyToCoord(octomap::OcTreeKey(
@@ -263,6 +303,84 @@ ScanInsertStats OccupancyMap::insertScan(const pcl::PointCloud<estimation::Lidar
                             Eigen::Vector3d(b.x() + half, b.y() + half, b.z() + half));
   }
   return stats;
+}
+
+// OctoMap's updateNode, for a whole scan at once: the updates in z-order, each descending only
+// from the deepest node it shares with the previous one, and every inner node left behind
+// refreshed (maximum of its children) and pruned once, bottom-up, instead of on every update's
+// way back up. Same leaves and same inner values as updateNode(key, hit, lazy_eval = false) per
+// key (tested): a voxel already clamped in the update's direction is left as it is, a pruned leaf
+// on the way is expanded, a missing child is created.
+void OccupancyMap::applyUpdates(std::vector<std::uint64_t>& updates,
+                                std::vector<std::uint64_t>& sort_tmp) {
+  if (updates.empty()) return;
+  radixSort48(updates, sort_tmp);
+  octomap::OcTree& t = *tree_;
+  constexpr int kDepth = 16;
+  std::size_t first = 0;
+  if (t.getRoot() == nullptr) {
+    // OctoMap creates the root itself (a protected member); the first update does it.
+    t.updateNode(fromMorton(updates[0] & kMortonMask), (updates[0] & kHitFlag) != 0, false);
+    first = 1;
+  }
+  const float hit_log = t.getProbHitLog();
+  const float miss_log = t.getProbMissLog();
+  const float clamp_min = t.getClampingThresMinLog();
+  const float clamp_max = t.getClampingThresMaxLog();
+  octomap::OcTreeNode* path[kDepth + 1];
+  path[0] = t.getRoot();
+  int path_depth = 0;  // path[0 .. path_depth] is the previous update's path
+  const auto refresh = [&](octomap::OcTreeNode* node) {
+    if (!t.pruneNode(node)) node->updateOccupancyChildren();
+  };
+  std::uint64_t previous = 0;
+  for (std::size_t u = first; u < updates.size(); ++u) {
+    const std::uint64_t code = updates[u] & kMortonMask;
+    const bool hit = (updates[u] & kHitFlag) != 0;
+    // Deepest node shared with the previous update: the depth above their highest differing
+    // 3-bit group.
+    int shared = 0;
+    if (u > first) {
+      const std::uint64_t diff = code ^ previous;
+      const int top_group = (63 - __builtin_clzll(diff)) / 3;
+      shared = kDepth - 1 - top_group;
+    }
+    previous = code;
+    const int keep = std::min(shared, path_depth);
+    for (int d = path_depth - 1; d > keep; --d) refresh(path[d]);
+    // Children of path[keep] may have been pruned away above only if keep < shared; path[keep]
+    // itself is an ancestor of this key and still exists.
+    int d = keep;
+    octomap::OcTreeNode* node = path[d];
+    bool just_created = false;
+    const float update = hit ? hit_log : miss_log;
+    bool unchanged = false;
+    while (d < kDepth) {
+      const unsigned child = static_cast<unsigned>((code >> (3 * (kDepth - 1 - d))) & 7u);
+      if (!t.nodeChildExists(node, child)) {
+        if (!t.nodeHasChildren(node) && !just_created) {
+          // A pruned leaf: nothing changes when it is already clamped this way.
+          const float l = node->getLogOdds();
+          if ((update >= 0.0F && l >= clamp_max) || (update <= 0.0F && l <= clamp_min)) {
+            unchanged = true;
+            break;
+          }
+          t.expandNode(node);
+          just_created = false;
+        } else {
+          t.createNodeChild(node, child);
+          just_created = true;
+        }
+      } else {
+        just_created = false;
+      }
+      node = t.getNodeChild(node, child);
+      path[++d] = node;
+    }
+    path_depth = d;
+    if (!unchanged) t.updateNodeLogOdds(node, update);
+  }
+  for (int d = path_depth - 1; d >= 0; --d) refresh(path[d]);
 }
 
 void OccupancyMap::save(const std::string& path) const {

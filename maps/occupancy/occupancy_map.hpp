@@ -134,6 +134,8 @@ class OccupancyMap {
   struct Scratch;  // per-scan buffers, kept between scans
 
   OccupancyMap(const OccupancyMapParams& params, std::unique_ptr<octomap::OcTree> tree);
+  // Applies one scan's updates (Morton code of the key, bit 63 set for a hit); sorts `updates`.
+  void applyUpdates(std::vector<std::uint64_t>& updates, std::vector<std::uint64_t>& sort_tmp);
 
   OccupancyMapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;

@@ -300,3 +300,88 @@ TEST(OccupancyMap, SnapshotIsIndependentOfLaterScans) {
 
 }  // namespace
 }  // namespace hero::maps
+
+namespace hero::maps {
+namespace {
+
+// Every voxel of `a` (pruned leaves voxel by voxel) has the same log-odds in `b`.
+void expectSameVoxels(const octomap::OcTree& a, const octomap::OcTree& b) {
+  std::size_t voxels = 0;
+  for (auto it = a.begin_leafs(), end = a.end_leafs(); it != end; ++it) {
+    const int size = 1 << (a.getTreeDepth() - it.getDepth());
+    const octomap::OcTreeKey k0 = it.getIndexKey();
+    for (int dz = 0; dz < size; ++dz) {
+      for (int dy = 0; dy < size; ++dy) {
+        for (int dx = 0; dx < size; ++dx) {
+          const octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + dx),
+                                     static_cast<octomap::key_type>(k0[1] + dy),
+                                     static_cast<octomap::key_type>(k0[2] + dz));
+          const octomap::OcTreeNode* n = b.search(k);
+          ASSERT_NE(n, nullptr);
+          ASSERT_FLOAT_EQ(n->getLogOdds(), it->getLogOdds());
+          ++voxels;
+        }
+      }
+    }
+  }
+  EXPECT_GT(voxels, 1000u);
+}
+
+// The map's batched tree update gives what OctoMap's own insertPointCloud gives for the same
+// rays: same voxels, same log-odds, same inner nodes. The rays' end points are voxel centres and
+// the origins voxel centres, all exact in float at 0.25 m, so both cast exactly the same rays.
+TEST(OccupancyMap, TreeUpdateEqualsOctomapsInsertPointCloud) {
+  OccupancyMapParams params;
+  params.resolution_m = 0.25;
+  params.min_range_m = 0.0;
+  params.max_range_m = 60.0;  // beyond every return in the tunnel
+  params.max_points_per_scan = 100000;
+  OccupancyMap map(params);
+  octomap::OcTree reference(0.25);
+  reference.setProbHit(params.hit_probability);
+  reference.setProbMiss(params.miss_probability);
+  reference.setClampingThresMin(params.clamping_min);
+  reference.setClampingThresMax(params.clamping_max);
+  reference.setOccupancyThres(params.occupancy_threshold);
+  SimScanner scanner(tunnel(), quietLidar());
+  const double q = 0.125;
+  for (const Vector3d& at : {Vector3d(48 * q, q, 11 * q), Vector3d(72 * q, -3 * q, 9 * q),
+                             Vector3d(72 * q, -3 * q, 9 * q), Vector3d(100 * q, 5 * q, 13 * q)}) {
+    // The scan's returns snapped to voxel centres, one per voxel, relative to the origin.
+    scanner.scan(bodyPose(at - Vector3d(0.0, 0.0, 0.1)));
+    const Vector3d origin = scanner.T_world_sensor().translation();
+    ASSERT_TRUE(origin.isApprox(at, 1e-12));
+    octomap::KeySet seen;
+    pcl::PointCloud<estimation::LidarPoint> cloud;
+    octomap::Pointcloud world_points;
+    for (const auto& p : scanner.cloud().points) {
+      if (!std::isfinite(p.x)) continue;
+      const Vector3d w = origin + Vector3d(p.x, p.y, p.z);
+      const octomap::OcTreeKey k = reference.coordToKey(w.x(), w.y(), w.z());
+      if (!seen.insert(k).second) continue;
+      const octomap::point3d c = reference.keyToCoord(k);
+      world_points.push_back(c);
+      estimation::LidarPoint s;
+      s.x = static_cast<float>(c.x() - origin.x());
+      s.y = static_cast<float>(c.y() - origin.y());
+      s.z = static_cast<float>(c.z() - origin.z());
+      cloud.push_back(s);
+    }
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = origin;
+    const ScanInsertStats stats = map.insertScan(cloud, T);
+    EXPECT_EQ(stats.points_inserted, cloud.size());
+    reference.insertPointCloud(
+        world_points,
+        octomap::point3d(static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                         static_cast<float>(origin.z())),
+        -1.0, false, false);
+  }
+  expectSameVoxels(map.tree(), reference);
+  expectSameVoxels(reference, map.tree());
+  EXPECT_EQ(map.tree().size(), reference.size());
+  EXPECT_FLOAT_EQ(map.tree().getRoot()->getLogOdds(), reference.getRoot()->getLogOdds());
+}
+
+}  // namespace
+}  // namespace hero::maps
