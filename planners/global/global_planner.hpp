@@ -46,7 +46,7 @@ struct GlobalPlannerParams {
   // along tunnels and through doors; long ones mostly end in rock (docs/global_planner.md has the
   // measured trade-off).
   double range_m = 1.0;
-  bool simplify = true;         // reduceVertices + shortcutPath (RRTConnect; always re-checked)
+  bool simplify = true;         // reduceVertices + shortcutPath on any algorithm's path
   bool smooth_bspline = false;  // also smoothBSpline (more vertices, rounder corners)
   std::uint32_t seed = 1;       // per-plan sampler and simplifier seed
 };
