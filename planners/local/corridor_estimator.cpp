@@ -60,9 +60,12 @@ void validate(const CorridorParams& p) {
           "max_wall_distance_m", "in (min_wall_distance_m, 50]", p.max_wall_distance_m);
   require(p.max_fit_points >= 100 && p.max_fit_points <= 1'000'000, "max_fit_points",
           "in [100, 1e6]", p.max_fit_points);
-  require(std::isfinite(p.angle_step_rad) && p.angle_step_rad >= 0.1 * kPi / 180.0 &&
-              p.angle_step_rad <= 10.0 * kPi / 180.0,
-          "angle_step_rad", "in [0.1, 10] deg", p.angle_step_rad);
+  require(std::isfinite(p.coarse_angle_step_rad) && p.coarse_angle_step_rad >= 0.5 * kPi / 180.0 &&
+              p.coarse_angle_step_rad <= 20.0 * kPi / 180.0,
+          "coarse_angle_step_rad", "in [0.5, 20] deg", p.coarse_angle_step_rad);
+  require(std::isfinite(p.angle_step_rad) && p.angle_step_rad >= 0.05 * kPi / 180.0 &&
+              p.angle_step_rad <= p.coarse_angle_step_rad,
+          "angle_step_rad", "in [0.05 deg, coarse_angle_step_rad]", p.angle_step_rad);
   require(std::isfinite(p.lateral_bin_m) && p.lateral_bin_m >= 0.01 && p.lateral_bin_m <= 1.0,
           "lateral_bin_m", "in [0.01, 1]", p.lateral_bin_m);
   require(std::isfinite(p.heading_prior) && p.heading_prior >= 0.0 && p.heading_prior < 1.0,
@@ -86,19 +89,11 @@ void validate(const CorridorParams& p) {
 
 CorridorEstimator::CorridorEstimator(CorridorParams params) : params_(params) {
   validate(params_);
-  angles_ = std::max(2, static_cast<int>(std::lround(kPi / params_.angle_step_rad)));
-  const double step = kPi / angles_;
-  cos_.resize(static_cast<std::size_t>(angles_));
-  sin_.resize(static_cast<std::size_t>(angles_));
-  for (int k = 0; k < angles_; ++k) {
-    const double a = -kPi / 2.0 + step * (k + 1);  // (-pi/2, pi/2]
-    cos_[static_cast<std::size_t>(k)] = std::cos(a);
-    sin_[static_cast<std::size_t>(k)] = std::sin(a);
-  }
+  coarse_angles_ = std::max(2, static_cast<int>(std::lround(kPi / params_.coarse_angle_step_rad)));
   lateral_bins_ =
       static_cast<int>(std::ceil(2.0 * params_.max_wall_distance_m / params_.lateral_bin_m));
   ahead_bins_ = static_cast<int>(std::ceil(params_.max_range_m / params_.obstacle_bin_m)) + 2;
-  histogram_.assign(static_cast<std::size_t>(angles_) * lateral_bins_, 0);
+  score_histogram_.assign(static_cast<std::size_t>(lateral_bins_), 0);
   lateral_.assign(static_cast<std::size_t>(lateral_bins_), 0);
   ahead_count_.assign(static_cast<std::size_t>(ahead_bins_), 0);
   ahead_min_.assign(static_cast<std::size_t>(ahead_bins_), 0.0);
@@ -112,12 +107,24 @@ void CorridorEstimator::reserve(std::size_t points) {
   slice_.reserve(points);
 }
 
-double CorridorEstimator::directionScore(int k) const {
-  const int* h = histogram_.data() + static_cast<std::size_t>(k) * lateral_bins_;
+// How well the lines along axis_rad concentrate the fit points: the sum of squared counts of their
+// lateral histogram, weighted towards the heading.
+double CorridorEstimator::directionScore(double axis_rad) {
+  const CorridorParams& p = params_;
+  const double c = std::cos(axis_rad), s = std::sin(axis_rad);
+  std::fill(score_histogram_.begin(), score_histogram_.end(), 0);
+  for (const Eigen::Vector2d& q : fit_) {
+    const double along = c * q.x() + s * q.y();
+    if (along < -p.fit_behind_m || along > p.fit_ahead_m) continue;
+    const double lat = -s * q.x() + c * q.y();
+    const double a = std::abs(lat);
+    if (a < p.min_wall_distance_m || a >= p.max_wall_distance_m) continue;
+    const int bin = static_cast<int>((lat + p.max_wall_distance_m) / p.lateral_bin_m);
+    if (bin >= 0 && bin < lateral_bins_) ++score_histogram_[static_cast<std::size_t>(bin)];
+  }
   double sum = 0.0;
-  for (int b = 0; b < lateral_bins_; ++b) sum += static_cast<double>(h[b]) * h[b];
-  const double a = -kPi / 2.0 + kPi / angles_ * (k + 1);
-  return sum * (1.0 - params_.heading_prior * std::abs(a) / (kPi / 2.0));
+  for (const int n : score_histogram_) sum += static_cast<double>(n) * n;
+  return sum * (1.0 - p.heading_prior * std::abs(wrapAxis(axis_rad)) / (kPi / 2.0));
 }
 
 // The nearest strong peak of the lateral histogram on one side (+1 left, -1 right), refitted.
@@ -250,38 +257,35 @@ CorridorEstimate CorridorEstimator::estimate(const pcl::PointCloud<estimation::L
       (slice_.size() + static_cast<std::size_t>(p.max_fit_points) - 1) / p.max_fit_points;
   fit_.clear();
   for (std::size_t i = 0; i < slice_.size(); i += stride) fit_.push_back(slice_[i]);
-  std::fill(histogram_.begin(), histogram_.end(), 0);
-  for (const Eigen::Vector2d& q : fit_) {
-    for (int k = 0; k < angles_; ++k) {
-      const double c = cos_[static_cast<std::size_t>(k)], s = sin_[static_cast<std::size_t>(k)];
-      const double along = c * q.x() + s * q.y();
-      if (along < -p.fit_behind_m || along > p.fit_ahead_m) continue;
-      const double lat = -s * q.x() + c * q.y();
-      const double a = std::abs(lat);
-      if (a < p.min_wall_distance_m || a >= p.max_wall_distance_m) continue;
-      const int bin = static_cast<int>((lat + p.max_wall_distance_m) / p.lateral_bin_m);
-      if (bin >= 0 && bin < lateral_bins_) {
-        ++histogram_[static_cast<std::size_t>(k) * lateral_bins_ + bin];
-      }
-    }
-  }
-  int best = 0;
-  double best_score = -1.0;
-  for (int k = 0; k < angles_; ++k) {
-    const double score = directionScore(k);
+  // Coarse over (-90, 90] deg, then fine within a coarse step of the best.
+  const double coarse = kPi / coarse_angles_;
+  double axis = 0.0, best_score = -1.0;
+  for (int k = 0; k < coarse_angles_; ++k) {
+    const double a = -kPi / 2.0 + coarse * (k + 1);
+    const double score = directionScore(a);
     if (score > best_score) {
       best_score = score;
-      best = k;
+      axis = a;
     }
   }
-  const double step = kPi / angles_;
-  double axis = -kPi / 2.0 + step * (best + 1);
+  const double fine = p.angle_step_rad;
+  const int fine_steps = static_cast<int>(std::ceil(coarse / fine));
+  const double centre = axis;
+  for (int j = -fine_steps; j <= fine_steps; ++j) {
+    if (j == 0) continue;
+    const double a = centre + j * fine;
+    const double score = directionScore(a);
+    if (score > best_score) {
+      best_score = score;
+      axis = a;
+    }
+  }
   {
-    // Parabola through the neighbours' scores (the direction wraps at +-90 deg).
-    const double lo = directionScore((best + angles_ - 1) % angles_);
-    const double hi = directionScore((best + 1) % angles_);
+    // Parabola through the neighbours' scores.
+    const double lo = directionScore(axis - fine);
+    const double hi = directionScore(axis + fine);
     const double curvature = lo - 2.0 * best_score + hi;
-    if (curvature < 0.0) axis += 0.5 * step * (lo - hi) / curvature;
+    if (curvature < 0.0) axis += 0.5 * fine * (lo - hi) / curvature;
   }
 
   // Walls, then the two-parallel-line refinement of the axis and a refit along it.
@@ -315,7 +319,7 @@ CorridorEstimate CorridorEstimator::estimate(const pcl::PointCloud<estimation::L
     }
     const double pca = 0.5 * std::atan2(2.0 * scatter(0, 1), scatter(0, 0) - scatter(1, 1));
     const double refined = nearestAxis(pca, axis);
-    if (std::abs(refined - axis) > 2.0 * step) break;  // the fit disagrees: keep the search's
+    if (std::abs(refined - axis) > coarse) break;  // the fit disagrees: keep the search's
     axis = refined;
     const double c2 = std::cos(axis), s2 = std::sin(axis);
     if (left.found) left = refitWall(axis, -s2 * mean_left.x() + c2 * mean_left.y());

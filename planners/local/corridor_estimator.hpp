@@ -66,8 +66,10 @@ struct CorridorParams {
   double max_wall_distance_m = 8.0;
   // At most this many slice points enter the direction search (an even stride over the scan).
   int max_fit_points = 3000;
-  // Direction search step and lateral histogram bin.
-  double angle_step_rad = 2.0 * 3.14159265358979323846 / 180.0;
+  // Direction search: every coarse step over (-90, 90] deg, then every angle_step_rad within a
+  // coarse step of the best; and the lateral histogram's bin.
+  double coarse_angle_step_rad = 6.0 * 3.14159265358979323846 / 180.0;
+  double angle_step_rad = 1.0 * 3.14159265358979323846 / 180.0;
   double lateral_bin_m = 0.1;
   // A direction's score is multiplied by 1 - heading_prior * |angle| / 90 deg: at a junction the
   // passage the vehicle is aligned with wins a near tie.
@@ -147,18 +149,17 @@ class CorridorEstimator {
     double lateral_m = 0.0;  // signed, heading frame rotated to the axis
     int points = 0;
   };
-  double directionScore(int angle_index) const;
+  double directionScore(double axis_rad);
   Wall findWall(double axis_rad, int side) const;
   Wall refitWall(double axis_rad, double lateral_m) const;
 
   CorridorParams params_;
-  int angles_ = 0;
+  int coarse_angles_ = 0;
   int lateral_bins_ = 0;
   int ahead_bins_ = 0;
-  std::vector<double> cos_, sin_;
   std::vector<Eigen::Vector2d> slice_;  // kept returns, heading frame (x, y)
   std::vector<Eigen::Vector2d> fit_;    // the strided subset for the direction search
-  std::vector<int> histogram_;          // angles_ x lateral_bins_
+  std::vector<int> score_histogram_;    // one direction's lateral histogram, for its score
   mutable std::vector<int> lateral_;    // one direction's lateral histogram
   std::vector<int> ahead_count_;
   std::vector<double> ahead_min_;
