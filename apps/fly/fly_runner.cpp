@@ -90,9 +90,11 @@ CentreLineOffset nearestCentreLine(const sim::MineDescription& d, const Eigen::V
   return best;
 }
 
-bool usesLocal(const FlyMission& m) {
+// Only wall_follow needs the LiDAR (local_hover is zero velocity): other missions do not pay for
+// the scans.
+bool usesLidar(const FlyMission& m) {
   for (const Segment& s : m.segments) {
-    if (s.type == SegmentType::WallFollow || s.type == SegmentType::LocalHover) return true;
+    if (s.type == SegmentType::WallFollow) return true;
   }
   return false;
 }
@@ -143,7 +145,7 @@ struct FlyRun::Impl {
     control_period_us = static_cast<TimeUs>(std::llround(1e6 / m.controller_rate_hz));
     imu_period_us = static_cast<TimeUs>(std::llround(1e6 / m.imu.rate_hz));
     row_period_us = static_cast<TimeUs>(std::llround(1e6 / m.csv_rate_hz));
-    if (usesLocal(m)) {
+    if (usesLidar(m)) {
       lidar = std::make_unique<sim::LidarModel>(world, sim::LidarParams{}, m.seed * 104'729 + 3);
       lidar_period_us = static_cast<TimeUs>(std::llround(1e6 / lidar->params().rate_hz));
       corridor_estimator.reserve(static_cast<std::size_t>(lidar->params().rings) *
@@ -594,7 +596,7 @@ struct FlyRun::Impl {
   double speed_sum = 0.0;
   long speed_n = 0;
 
-  // Local segments: the LiDAR (missions with wall_follow or local_hover only), its corridor.
+  // Local segments: the LiDAR (missions with wall_follow only), its corridor.
   std::unique_ptr<sim::LidarModel> lidar;
   TimeUs lidar_period_us = 100'000, next_scan_us = 0;
   sim::LidarScan scan;

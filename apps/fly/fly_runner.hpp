@@ -8,9 +8,9 @@
 // Per 1 ms step (the vehicle's integration period): environment, emulated streams (each at its own
 // rate and latency), the IMU at its rate; every controller period the resiliency logic is updated,
 // its re-init requests go to the streams, the segment logic picks a setpoint and the controller's
-// thrust and torques are held until the next period. Missions with Local segments (wall_follow,
-// local_hover) also scan the simulated LiDAR at its rate (10 Hz) from the true pose, under the
-// environment's dust, and estimate the corridor from each scan with the estimate's attitude.
+// thrust and torques are held until the next period. Missions with wall_follow segments also scan
+// the simulated LiDAR at its rate (10 Hz) from the true pose, under the environment's dust, and
+// estimate the corridor from each scan with the estimate's attitude.
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -45,8 +45,8 @@ struct StateRow {
   bool on_floor = false;
   const char* control_mode = "";  // what the controller flew (controllers::toString)
   const char* input_fault = "";   // why it refused its input, if it did
-  // Missions with Local segments: the latest corridor estimate (offset from the centre line, +
-  // left; free distance ahead), the wall follower's status in a wall_follow segment, and the true
+  // Missions with wall_follow segments: the latest corridor estimate (offset from the centre line,
+  // + left; free distance ahead), the wall follower's status in a wall_follow segment, and the true
   // offset from the nearest tunnel centre line of the world (+ left of the direction the vehicle
   // faces).
   const char* local_status = "";

@@ -375,5 +375,20 @@ TEST(FlyWallFollow, ThroughAStandingDustCloudItNeitherStopsNorLeavesTheCentre) {
   EXPECT_LT(max_offset, 0.3);
 }
 
+TEST(FlyLocalHover, HoversWithoutPositionAndNeedsNoLidar) {
+  const FlyResult r =
+      fly(inlineMission("  - {type: takeoff, height_m: 1.5}\n"
+                        "  - {type: local_hover, duration_s: 6}\n"));
+  EXPECT_FALSE(r.crashed);
+  ASSERT_EQ(r.segments.size(), 2u);
+  const SegmentResult& hover = r.segments[1];
+  EXPECT_TRUE(hover.completed);
+  EXPECT_EQ(hover.local_status, "Hovering");
+  EXPECT_LT(hover.max_error, 0.1);
+  // No wall_follow, no scans: the corridor columns stay empty.
+  EXPECT_TRUE(std::isnan(r.rows.back().offset_true_m));
+  EXPECT_TRUE(std::isnan(r.rows.back().free_ahead_est_m));
+}
+
 }  // namespace
 }  // namespace hero::fly
