@@ -640,11 +640,13 @@ bool OccupancyGrid::boxFree(const int lo[3], const int hi[3]) const {
           c[r] = (c[r] | (kBrickCells - 1)) + 1;
           continue;
         }
-        const int k = distance_[static_cast<std::size_t>(state) * 64 +
-                                cellIndex(c[0] & 15, c[1] & 15, c[2] & 15)] &
-                      kDistanceBits;
+        const int packed = distance_[static_cast<std::size_t>(state) * 64 +
+                                     cellIndex(c[0] & 15, c[1] & 15, c[2] & 15)];
+        const int k = packed & kDistanceBits;
         if (k == 0) return false;
-        c[r] += k;  // the cells up to k - 1 further along the row are within k - 1 of this one
+        // The cells up to k - 1 further along the row are within k - 1 of this one, and so of the
+        // cells its stretch covers if that runs along the row.
+        c[r] += k + (((packed >> 4) & 3) == r ? kStretchCells[packed >> 6] : 0);
       }
     }
   }
