@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "maps/collision/voxel_overlap.hpp"
+
 namespace hero::maps {
 namespace {
 
@@ -339,7 +341,6 @@ void ClearanceGrid::computeSure() {
 ClearanceGrid::Answer ClearanceGrid::resolve(const Eigen::Vector3d& p) const {
   const Eigen::Vector3i v = voxelOf(p, inv_resolution_);
   const double half = 0.5 * resolution_m_;
-  const double r2 = reach_m_.x() * reach_m_.x();
   for (const StampRow& r : stamp_) {
     const int y = v.y() + r.dy, z = v.z() + r.dz;
     const int x0 = v.x() - r.free_half;
@@ -349,12 +350,7 @@ ClearanceGrid::Answer ClearanceGrid::resolve(const Eigen::Vector3d& p) const {
       const int x = x0 + std::countr_zero(bits);
       bits &= bits - 1;
       const Eigen::Vector3d c = (Eigen::Vector3d(x, y, z).array() + 0.5) * resolution_m_;
-      const Eigen::Vector3d d = (p - c).cwiseAbs();
-      if (sphere_) {
-        if (((d.array() - half).cwiseMax(0.0)).matrix().squaredNorm() < r2) return Answer::Blocked;
-      } else if ((d.array() < reach_m_.array() + half).all()) {
-        return Answer::Blocked;
-      }
+      if (shapeOverlapsVoxel(p, c, half, reach_m_, sphere_)) return Answer::Blocked;
     }
   }
   return Answer::Free;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "maps/collision/clearance_grid.hpp"
+#include "maps/collision/voxel_overlap.hpp"
 
 namespace hero::maps {
 
@@ -125,7 +126,6 @@ bool CollisionWorld::unknownOverlap(const Eigen::Vector3d& p) const {
   const double inv = 1.0 / resolution_m_;
   const double half = 0.5 * resolution_m_;
   const bool sphere = params_.vehicle.kind == VehicleShape::Kind::Sphere;
-  const double r2 = reach_m_.x() * reach_m_.x();
   const bool bubble = params_.free_bubble_center_m.has_value();
   const double bubble_r2 = params_.free_bubble_radius_m * params_.free_bubble_radius_m;
   Eigen::Vector3i lo, hi;
@@ -137,13 +137,7 @@ bool CollisionWorld::unknownOverlap(const Eigen::Vector3d& p) const {
     for (int y = lo.y(); y <= hi.y(); ++y) {
       for (int x = lo.x(); x <= hi.x(); ++x) {
         const Eigen::Vector3d c = (Eigen::Vector3d(x, y, z).array() + 0.5) * resolution_m_;
-        const Eigen::Vector3d d = (p - c).cwiseAbs();
-        if (sphere) {
-          const Eigen::Vector3d gap = (d.array() - half).cwiseMax(0.0);
-          if (gap.squaredNorm() >= r2) continue;
-        } else if ((d.array() >= reach_m_.array() + half).any()) {
-          continue;
-        }
+        if (!shapeOverlapsVoxel(p, c, half, reach_m_, sphere)) continue;
         const Eigen::Vector3i key = Eigen::Vector3i(x, y, z).array() + kKeyOffset;
         const bool in_tree = (key.array() >= 0).all() && (key.array() <= 65535).all();
         if (in_tree &&

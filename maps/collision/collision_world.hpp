@@ -78,8 +78,9 @@ struct FclModel;
 class CollisionWorld {
  public:
   // Takes shared ownership of an immutable snapshot (never the live map: the map keeps changing).
-  // Throws std::invalid_argument for a null snapshot, invalid params, or an empty map without
-  // explicit bounds.
+  // Its inner nodes must be up to date (as after OcTree::updateInnerOccupancy or a non-lazy
+  // update): FCL skips subtrees by their inner values. Throws std::invalid_argument for a null
+  // snapshot, invalid params, or an empty map without explicit bounds.
   CollisionWorld(std::shared_ptr<const octomap::OcTree> snapshot,
                  const CollisionWorldParams& params);
   ~CollisionWorld();
