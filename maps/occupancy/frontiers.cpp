@@ -77,7 +77,9 @@ bool ballFree(const octomap::OcTree& tree, const Eigen::Vector3d& p, double radi
           const double d = std::max(0.0, std::abs(p[a] - c) - 0.5 * res);
           d2 += d * d;
         }
-        if (d2 > radius_m * radius_m) continue;
+        // Touching counts (with a margin for rounding): a voxel tangent to the ball is checked.
+        const double reach_m = radius_m + 1e-6;
+        if (d2 > reach_m * reach_m) continue;
         const octomap::OcTreeKey key(static_cast<octomap::key_type>(k[0]),
                                      static_cast<octomap::key_type>(k[1]),
                                      static_cast<octomap::key_type>(k[2]));
@@ -126,6 +128,8 @@ void validate(const FrontierParams& p) {
           "surface_shell_m", "0 .. 2 m", p.surface_shell_m);
   require(p.min_unknown_depth_voxels >= 1 && p.min_unknown_depth_voxels <= 8,
           "min_unknown_depth_voxels", "1 .. 8", p.min_unknown_depth_voxels);
+  require(p.opening_half_width_voxels >= 0 && p.opening_half_width_voxels <= 8,
+          "opening_half_width_voxels", "0 .. 8", p.opening_half_width_voxels);
   require(p.min_cluster_voxels >= 1, "min_cluster_voxels", ">= 1", p.min_cluster_voxels);
   require(std::isfinite(p.viewpoint_standoff_m) && p.viewpoint_standoff_m > 0.0,
           "viewpoint_standoff_m", "> 0 m", p.viewpoint_standoff_m);
@@ -153,7 +157,8 @@ int FrontierTracker::reachVoxels() const {
       resolution_m_ > 0.0
           ? static_cast<int>(std::ceil(params_.surface_shell_m / resolution_m_ - 1e-9))
           : 0;
-  return std::max({params_.min_unknown_depth_voxels, 2, 1 + shell});
+  return std::max(
+      {params_.min_unknown_depth_voxels, 1 + params_.opening_half_width_voxels, 1 + shell});
 }
 
 void FrontierTracker::update(const OccupancyMap& map,
@@ -211,6 +216,7 @@ void FrontierTracker::examine(const OccupancyMap& map, const std::uint32_t lo[3]
   const int shell_voxels =
       static_cast<int>(std::ceil(params_.surface_shell_m / resolution_m_ - 1e-9));
   const int depth = params_.min_unknown_depth_voxels;
+  const int half_width = params_.opening_half_width_voxels;
   const bool bounded = !params_.bounds_world.isEmpty();
   found_.clear();
 
@@ -270,15 +276,17 @@ void FrontierTracker::examine(const OccupancyMap& map, const std::uint32_t lo[3]
           for (int k = 1; k < depth; ++k) {
             if (at(ux + k * d[0], uy + k * d[1], uz + k * d[2]) != kUnknown) return false;
           }
-          // A face of unknown space across d, not a crevice: unknown on both sides of u along
-          // the two axes perpendicular to d.
+          // A face of unknown space across d, not a crevice: unknown for half_width voxels on
+          // both sides of u along the two axes perpendicular to d.
           for (int axis = 0; axis < 3; ++axis) {
             if (d[axis] != 0) continue;
-            int e[3] = {0, 0, 0};
-            e[axis] = 1;
-            if (at(ux + e[0], uy + e[1], uz + e[2]) != kUnknown ||
-                at(ux - e[0], uy - e[1], uz - e[2]) != kUnknown) {
-              return false;
+            for (int k = 1; k <= half_width; ++k) {
+              int e[3] = {0, 0, 0};
+              e[axis] = k;
+              if (at(ux + e[0], uy + e[1], uz + e[2]) != kUnknown ||
+                  at(ux - e[0], uy - e[1], uz - e[2]) != kUnknown) {
+                return false;
+              }
             }
           }
           for (int z = uz - shell_voxels; z <= uz + shell_voxels; ++z) {

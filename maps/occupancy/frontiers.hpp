@@ -35,6 +35,10 @@ struct FrontierParams {
   double surface_shell_m = 0.6;
   // Unknown voxels needed in a row behind the frontier, along the neighbour's direction. 1 .. 8.
   int min_unknown_depth_voxels = 5;
+  // Unknown voxels needed on both sides of the frontier's unknown neighbour, along each axis across
+  // its direction: an opening is a face of unknown space, the gap between two beams' fans a slab
+  // about 2 deg x range thick (0.7 m at 20 m). 0 .. 8.
+  int opening_half_width_voxels = 2;
   // Whether unknown space straight above or below a free voxel can be an opening (a shaft, a
   // raise). Off by default: with a 16-beam LiDAR it is nearly always unobserved floor or ceiling.
   bool vertical_openings = false;

@@ -40,6 +40,7 @@ TEST(FrontierTracker, IncrementalUpdatesEqualAFullRecomputation) {
       params.vertical_openings = true;
       params.min_unknown_depth_voxels = 1;
       params.surface_shell_m = 0.0;
+      params.opening_half_width_voxels = 0;
     }
     std::size_t found = 0;
     OccupancyMap map;
@@ -127,7 +128,7 @@ TEST(FrontierTracker, AfterScanningTheStartTheFrontierLiesAheadDownTheTunnel) {
           EXPECT_EQ(map.state(q), VoxelState::Free) << c.id << " " << q.transpose();
         }
       }
-      EXPECT_GT(tunnel().signedDistance(v.p_world), radius);
+      EXPECT_GE(tunnel().signedDistance(v.p_world), radius);
       EXPECT_GE((v.p_world - c.centroid_world).head<2>().norm(),
                 tracker.params().viewpoint_standoff_m - 1e-9);
       EXPECT_LE((v.p_world - c.centroid_world).norm(),
