@@ -90,6 +90,7 @@ void validate(const WallFollowParams& p) {
   require(positive(p.max_climb_m_s), "max_climb_m_s", "finite and > 0", p.max_climb_m_s);
   require(positive(p.corridor_timeout_s), "corridor_timeout_s", "finite and > 0",
           p.corridor_timeout_s);
+  require(positive(p.width_jump_m), "width_jump_m", "finite and > 0", p.width_jump_m);
 }
 
 controllers::ControlSetpoint hoverSetpoint() {
@@ -151,13 +152,17 @@ LocalCommand WallFollower::update(const CorridorEstimate& corridor,
     double e = 0.0;  // lateral error in the axis frame, + means "move left"
     switch (p.mode) {
       case WallMode::Centre:
-        if (corridor.left_found && corridor.right_found) {
+        if (corridor.left_found && corridor.right_found &&
+            !(std::isfinite(half_width_m_) &&
+              corridor.width_m > 2.0 * half_width_m_ + p.width_jump_m)) {
           e = -corridor.offset_m;
           half_width_m_ = 0.5 * corridor.width_m;
         } else if (std::isfinite(half_width_m_)) {
-          // One wall (a junction, a side opening): keep the last half width from it.
-          e = corridor.left_found ? corridor.left_m - half_width_m_
-                                  : half_width_m_ - corridor.right_m;
+          // One wall, or a sudden widening (a side alcove, a junction: the far "wall" is the back
+          // of the opening): keep the last half width from the nearer wall, which is the tunnel's.
+          const bool use_left =
+              corridor.left_found && (!corridor.right_found || corridor.left_m <= corridor.right_m);
+          e = use_left ? corridor.left_m - half_width_m_ : half_width_m_ - corridor.right_m;
         }
         break;
       case WallMode::Left:

@@ -10,8 +10,8 @@
 //             reach 0 at max_heading_error_rad); 0 once stopped (free_ahead <= stop, released
 //             beyond stop + stop_hysteresis_m)
 //   lateral = clamp(lateral_gain * e, +-max_lateral_speed), e from the mode (centre: -offset, or
-//             with one wall seen the last half width from it; left: left_m - wall_distance;
-//             right: wall_distance - right_m)
+//             with one wall seen, or the width jumping up by width_jump_m, the last half width
+//             from the nearer wall; left: left_m - wall_distance; right: wall_distance - right_m)
 //   yaw rate = clamp(yaw_gain * axis, +-max_yaw_rate)
 //   vertical = clamp(height_gain * (height_m - state.height_m), +-max_climb) when both are finite,
 //             else 0
@@ -73,6 +73,9 @@ struct WallFollowParams {
   double max_climb_m_s = 0.5;
   // A corridor estimate older than this is not used (hover).
   double corridor_timeout_s = 0.5;
+  // Centre mode: a width more than this above the last one (both walls seen) is an opening on one
+  // side, not the tunnel: the nearer wall is followed at the last half width until it narrows.
+  double width_jump_m = 0.8;
 };
 
 // Throws std::invalid_argument naming the field and the expected range.

@@ -390,5 +390,31 @@ TEST(FlyLocalHover, HoversWithoutPositionAndNeedsNoLidar) {
   EXPECT_TRUE(std::isnan(r.rows.back().free_ahead_est_m));
 }
 
+TEST(FlyWallFollow, DownTheRoughAditPastTheBendAndTheAlcoveAtOneAndAHalfMetresPerSecond) {
+  const FlyMission m = loadFlyMission(kDir + "/adit_wall_follow.yaml");
+  const sim::MineWorld world = sim::MineWorld::load(m.world_path);
+  FlyRun run(m, world);
+  run.runToEnd();
+  const FlyResult r = run.result();
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.landed);
+  ASSERT_EQ(r.segments.size(), 4u);
+  const SegmentResult& wf = r.segments[1];
+  EXPECT_TRUE(wf.completed);
+  EXPECT_EQ(wf.local_status, "Following");  // it ended on its distance
+  // The start is at x = 40 facing along the adit's first leg (2.4 deg): the mission frame's x runs
+  // along it; 150 m takes it past the alcove (x = 174 - 186).
+  double furthest_x = 0.0;
+  for (const StateRow& row : r.rows) furthest_x = std::max(furthest_x, 40.0 + row.p_true.x());
+  std::printf(
+      "adit wall_follow: offset from the centre line rms %.3f m, max %.3f m; mean speed "
+      "%.2f m/s; reached x ~ %.1f\n",
+      wf.rms_error, wf.max_error, wf.mean_speed_m_s, furthest_x);
+  EXPECT_GT(furthest_x, 186.0);
+  EXPECT_LT(wf.rms_error, 0.1);
+  EXPECT_LT(wf.max_error, 0.4);
+  EXPECT_GT(wf.mean_speed_m_s, 1.3);
+}
+
 }  // namespace
 }  // namespace hero::fly

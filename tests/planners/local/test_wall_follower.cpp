@@ -234,5 +234,24 @@ TEST(WallFollower, ACrateAheadInASimulatedScanGivesBlockedAndZeroForwardSpeed) {
   EXPECT_NEAR(cmd.setpoint.velocity_m_s.x(), 0.0, 0.05);
 }
 
+TEST(WallFollower, CentringBesideASideOpeningKeepsTheHalfWidthFromTheNearWall) {
+  WallFollowParams p;
+  WallFollower f(p);
+  settle(f, corridor(), level());  // a 4 m tunnel, centred
+  // An alcove on the left: the "left wall" jumps to its back, 5 m away; the right wall is 2.2 m.
+  CorridorEstimate alcove = corridor();
+  alcove.left_m = 5.0;
+  alcove.right_m = 2.2;
+  alcove.width_m = 7.2;
+  alcove.offset_m = 0.5 * (alcove.right_m - alcove.left_m);
+  const LocalCommand cmd = settle(f, alcove, level());
+  // 2.0 m from the right wall, not into the alcove: 0.2 m to the right.
+  EXPECT_NEAR(cmd.setpoint.velocity_m_s.y(), -p.lateral_gain_1_s * 0.2, 1e-9);
+  // Only the right wall seen: the same.
+  CorridorEstimate one = alcove;
+  one.left_found = false;
+  EXPECT_NEAR(settle(f, one, level()).setpoint.velocity_m_s.y(), -p.lateral_gain_1_s * 0.2, 1e-9);
+}
+
 }  // namespace
 }  // namespace hero::planners
