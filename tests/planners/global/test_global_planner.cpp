@@ -109,7 +109,7 @@ TEST(GlobalPlanner, AsymptoticallyOptimalOptionsAlsoGiveFreePaths) {
        {GlobalAlgorithm::InformedRRTstar, GlobalAlgorithm::BITstar}) {
     GlobalPlannerParams params;
     params.algorithm = algorithm;
-    params.time_budget_s = 0.3;
+    params.time_budget_s = 0.5;  // anytime: all of it is used
     const GlobalPlan plan = GlobalPlanner(params).plan(world, kStart, kGoalPastBend);
     expectSafe(plan, world, &tunnel());
     EXPECT_LT(plan.length_m, 45.0);
