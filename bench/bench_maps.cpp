@@ -37,8 +37,8 @@ struct AditScans {
 
 const AditScans& aditScans() {
   static const AditScans scans = [] {
-    static const hero::sim::MineWorld world = hero::sim::MineWorld::load(
-        std::string(HERO_BENCH_MAPS_WORLDS_DIR) + "/mine_entrance.yaml");
+    static const hero::sim::MineWorld world =
+        hero::sim::MineWorld::load(std::string(HERO_BENCH_MAPS_WORLDS_DIR) + "/mine_entrance.yaml");
     hero::maps::test::SimScanner scanner(world, hero::sim::LidarParams{}, 1);
     AditScans s;
     for (int i = 0; i <= 80; ++i) {

@@ -2,13 +2,14 @@
 // Frontiers of the occupancy map for exploration: where known free space meets unknown space, the
 // places a vehicle should fly to to see more of the mine (docs/maps.md).
 //
-// A frontier voxel is a known-free voxel (map resolution) with at least one unknown 6-neighbour u
-// that looks like an opening rather than a hole in a 16-beam scan: u is farther than
-// surface_shell_m (chessboard distance) from every occupied voxel (an unknown patch of wall,
-// floor or ceiling between two beams' returns lies within the shell of the returns around it),
-// and the unknown space goes on behind u for min_unknown_depth_voxels voxels in the same
-// direction (the unknown slivers between the free rays of two beams are thin). Optionally only
-// voxels whose centre is inside bounds_world count.
+// A frontier voxel is a known-free voxel (map resolution) with an unknown 6-neighbour u (a
+// horizontal one unless vertical_openings) that looks like an opening rather than a hole in a
+// 16-beam scan: the unknown space goes on behind u for min_unknown_depth_voxels voxels in the
+// same direction; it spans opening_half_width_voxels on both sides of u across that direction
+// (a face, not the thin slab between two beams' fans or the unobserved floor under free space);
+// and u is farther than surface_shell_m (chessboard distance) from every occupied voxel (an
+// unknown patch of wall, floor or ceiling between two beams' returns lies within the shell of
+// the returns around it). Optionally only voxels whose centre is inside bounds_world count.
 //
 // FrontierTracker keeps the frontier set of a map across scans: update() re-examines only the
 // box a scan touched, grown by the reach of the test above, and gives the same set as

@@ -96,8 +96,9 @@ class OccupancyMap {
   // An empty map. Throws std::invalid_argument on bad params (see validate).
   explicit OccupancyMap(const OccupancyMapParams& params = {});
   // A map read from an OctoMap binary file (.bt, as save() and octomap's writeBinary write); the
-  // file's resolution replaces params.resolution_m, its log-odds are kept. Throws
-  // std::runtime_error when the file cannot be read or is not a binary OctoMap.
+  // file's resolution replaces params.resolution_m. A .bt file holds only free / occupied, so the
+  // voxels come back at OctoMap's clamping log-odds. Throws std::runtime_error when the file
+  // cannot be read or is not a binary OctoMap.
   static OccupancyMap load(const std::string& path, OccupancyMapParams params = {});
 
   ~OccupancyMap();
@@ -111,8 +112,8 @@ class OccupancyMap {
   // frame, caps them at max_points_per_scan, then casts a ray from the sensor origin to each:
   // the voxels it crosses are updated as free, the voxel of its return as occupied (a voxel both
   // crossed and hit in one scan counts as hit). Throws std::invalid_argument when T_world_sensor
-  // is not finite. After the first call with a given cloud size it does not allocate unless a
-  // scan touches more voxels than any before (the tree itself grows as it learns new space).
+  // is not finite. Its own buffers are kept between scans (they grow to the largest scan); PCL's
+  // VoxelGrid allocates its index arrays on every call, and the tree grows as it learns space.
   ScanInsertStats insertScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_sensor,
                              const Eigen::Isometry3d& T_world_sensor);
 
