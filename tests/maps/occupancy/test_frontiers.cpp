@@ -187,3 +187,43 @@ TEST(FrontierTracker, BadParamsAreRejectedNamingTheField) {
 
 }  // namespace
 }  // namespace hero::maps
+
+namespace hero::maps {
+namespace {
+
+// mine_entrance's adit (declining, rough walls) after 20 m of flight: every frontier voxel is in
+// the world's free space, and one cluster lies ahead, where the rays' 30 m reach ends.
+TEST(FrontierTracker, InTheAditAClusterLiesAheadAndAllFrontiersAreInTheTunnel) {
+  const sim::MineWorld world =
+      sim::MineWorld::load(std::string(HERO_WORLDS_DIR) + "/mine_entrance.yaml");
+  OccupancyMap map;
+  FrontierTracker tracker;
+  SimScanner scanner(world, {}, 1);
+  for (double x = 40.0; x <= 60.0; x += 0.5) {
+    scanner.scan(bodyPose({x, x / 24.0, -x / 40.0 + 1.9}, 0.04));  // 1.9 m above the floor
+    const ScanInsertStats stats = map.insertScan(scanner.cloud(), scanner.T_world_sensor());
+    tracker.update(map, stats.updated_box_world);
+  }
+  ASSERT_GT(tracker.size(), 0u);
+  // A map voxel (0.2 m) crossed by rays can straddle the rough wall, its centre in rock; none is
+  // deeper in than half a voxel's diagonal.
+  int in_rock = 0;
+  for (const Vector3d& v : tracker.voxelCentres()) {
+    in_rock += !world.isFree(v);
+    EXPECT_GT(world.signedDistance(v), -0.18) << v.transpose();
+  }
+  EXPECT_LT(in_rock, static_cast<int>(tracker.size()) / 10) << in_rock << " of " << tracker.size();
+  const std::vector<FrontierCluster> clusters = tracker.clusters(map);
+  const auto ahead = std::find_if(clusters.begin(), clusters.end(), [](const FrontierCluster& c) {
+    return c.centroid_world.x() > 85.0;
+  });
+  ASSERT_NE(ahead, clusters.end());
+  ASSERT_FALSE(ahead->viewpoints.empty());
+  EXPECT_LT(ahead->viewpoints.front().p_world.x(), ahead->centroid_world.x());
+  for (const FrontierCluster& c : clusters) {
+    EXPECT_TRUE(world.isFree(c.centroid_world)) << c.centroid_world.transpose();
+  }
+}
+
+}  // namespace
+}  // namespace hero::maps
