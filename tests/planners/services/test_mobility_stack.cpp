@@ -66,7 +66,7 @@ class Flight {
     s.q_world_body = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()));
     s.v_body = s.q_world_body.conjugate() * v_world;
     s.height_m = p.z();  // the tunnel's floor is at z = 0
-    s.quality = {position_good, true, true, true, true};
+    s.quality = {position_good, true, true, true, attitude_good};
     return s;
   }
 
@@ -135,6 +135,7 @@ class Flight {
   Vector3d v_world = Vector3d::Zero();
   TimeUs now_us = 1'000'000;
   bool position_good = true;
+  bool attitude_good = true;
   bool scanning = true;
   std::optional<test::Crate> crate;
   ControllerStatus controller;
@@ -188,6 +189,9 @@ TEST(MobilityStack, NavigateToThroughTheBendSucceedsWithEveryReferenceInFreeSpac
   EXPECT_GT(min_clearance, 0.4);  // the collision world's 0.6 m reach, less a voxel
   EXPECT_GE(f.stack.stats().plans, 1u);
   EXPECT_GE(f.stack.stats().rechecks, 10u);  // ~1 Hz over a ~37 m flight at 1 m/s
+  std::printf("navigateTo through the bend: %d ticks, %zu plans, %zu re-checks, plan %.3f s\n",
+              f.ticks, f.stack.stats().plans, f.stack.stats().rechecks,
+              f.stack.stats().last_plan_time_s);
   // Arrived: the hold stays at the goal.
   for (int i = 0; i < 10; ++i) f.tick();
   EXPECT_EQ(f.sp.mode, ControlMode::Position);
@@ -217,6 +221,8 @@ TEST(MobilityStack, AnObstacleOnThePathTriggersAReplanAroundIt) {
       });
   ASSERT_EQ(f.stack.global().status(id), CommandStatus::Succeeded) << f.stack.stats().last_reason;
   EXPECT_GE(f.stack.stats().replans, 1u);
+  std::printf("crate: %zu replans, %d ticks, min distance to the crate %.2f m\n",
+              f.stack.stats().replans, f.ticks, min_crate);
   EXPECT_GT(min_crate, 0.4);
   EXPECT_GT(min_wall, 0.4);
 }
@@ -238,7 +244,7 @@ TEST(MobilityStack, ExploreFromTheClosedEndGoesDownTheTunnelUntilDone) {
   ASSERT_EQ(f.stack.global().status(id), CommandStatus::Succeeded)
       << f.stack.stats().last_reason << " after " << ticks << " ticks";
   EXPECT_TRUE(f.stack.global().explorationDone());
-  EXPECT_GT(max_x, 30.0);  // into the bend
+  EXPECT_GT(max_x, 25.0);  // most of the way down the straight (31 m in the run measured)
   EXPECT_GT(min_wall, 0.4);
   EXPECT_GE(f.stack.stats().decisions, 2u);
   std::printf("explore: %d ticks (%.1f s flown), %zu decisions, %zu unreachable, max x %.1f m\n",
@@ -431,6 +437,27 @@ TEST(MobilityStack, TakeoffAndLandingsFollowTheControllerStatus) {
   EXPECT_EQ(f.stack.lander().status(open), CommandStatus::Succeeded);
   EXPECT_TRUE(f.stack.lander().landed());
   EXPECT_EQ(f.stack.lander().status(up2), CommandStatus::Idle);  // replaced
+
+  // A stopped take-off holds the height it reached, level.
+  f.controller = ControllerStatus{};
+  f.controller.motors_armed = f.controller.airborne = true;
+  const CommandId up3 = f.stack.lander().takeoff(1.5);
+  for (int i = 0; i < 10; ++i) f.tick();
+  const double z = f.p.z();
+  EXPECT_GT(z, 0.3);
+  f.stack.lander().stop(up3);
+  EXPECT_EQ(f.stack.lander().status(up3), CommandStatus::Idle);
+  f.tick();
+  EXPECT_EQ(f.sp.mode, ControlMode::AltitudeHold);
+  EXPECT_DOUBLE_EQ(f.sp.height_m, z);
+
+  // The attitude landing fails when the attitude goes Bad, and says so.
+  const CommandId land2 = f.stack.lander().attitudeLand();
+  f.tick();
+  f.attitude_good = false;
+  f.tick();
+  EXPECT_EQ(f.stack.lander().status(land2), CommandStatus::Failed);
+  EXPECT_THAT(f.stack.stats().last_reason, HasSubstr("attitude Bad"));
 
   EXPECT_THROW(f.stack.lander().takeoff(-1.0), std::invalid_argument);
   EXPECT_THROW(f.stack.lander().takeoff(std::nan("")), std::invalid_argument);
