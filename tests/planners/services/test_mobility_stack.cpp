@@ -276,6 +276,28 @@ TEST(MobilityStack, ExploreTurnsHomeWhenItsTimeBudgetIsSpent) {
   EXPECT_LE((f.p - *f.stack.home()).norm(), f.stack.params().acceptance_radius_m);
 }
 
+TEST(MobilityStack, ReturnHomeFliesBackToWhereTheFirstNavigationStarted) {
+  Flight f(fastParams(), {2.0, 0.0, 1.4});
+  survey(f, 16.0);
+  // No navigation has started yet: no home.
+  const CommandId early = f.stack.global().returnHome();
+  f.tick();
+  EXPECT_EQ(f.stack.global().status(early), CommandStatus::Failed);
+  EXPECT_THAT(f.stack.stats().last_reason, HasSubstr("no home"));
+
+  const CommandId out = f.stack.global().navigateTo({12.0, 0.0, 1.4});
+  f.run(400, [&] { return f.stack.global().status(out) != CommandStatus::Running; });
+  ASSERT_EQ(f.stack.global().status(out), CommandStatus::Succeeded) << f.stack.stats().last_reason;
+  ASSERT_TRUE(f.stack.home().has_value());
+  EXPECT_LE((*f.stack.home() - Vector3d(2.0, 0.0, 1.4)).norm(), 1e-9);
+
+  const CommandId back = f.stack.global().returnHome();
+  f.run(400, [&] { return f.stack.global().status(back) != CommandStatus::Running; });
+  ASSERT_EQ(f.stack.global().status(back), CommandStatus::Succeeded) << f.stack.stats().last_reason;
+  EXPECT_LE((f.p - Vector3d(2.0, 0.0, 1.4)).norm(), f.stack.params().acceptance_radius_m);
+  EXPECT_EQ(f.stack.global().status(out), CommandStatus::Idle);  // replaced
+}
+
 TEST(MobilityStack, StopHoldsWhereTheVehicleIsAndAStaleIdDoesNothing) {
   Flight f(fastParams(), {2.0, 0.0, 1.4});
   survey(f, 20.0);
