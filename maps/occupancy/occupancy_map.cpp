@@ -246,7 +246,6 @@ ScanInsertStats OccupancyMap::insertScan(const pcl::PointCloud<estimation::Lidar
   // 3. Rays, evenly thinned to the cap; crossed voxels and hit voxels collected once each.
   const std::size_t cap = static_cast<std::size_t>(params_.max_points_per_scan);
   const std::size_t rays = std::min(total, cap);
-  stats.points_inserted = rays;
   s.free_keys.clear();
   s.occupied_keys.clear();
   const octomap::point3d o(origin.x(), origin.y(), origin.z());
@@ -258,6 +257,7 @@ ScanInsertStats OccupancyMap::insertScan(const pcl::PointCloud<estimation::Lidar
     const pcl::PointXYZ& e = hit ? s.hits_filtered.points[i] : s.free_ends_filtered[i - n_hits];
     const octomap::point3d end(e.x, e.y, e.z);
     if (!tree_->computeRayKeys(o, end, s.ray)) continue;  // leaves the octree's key range
+    ++stats.points_inserted;
     for (const octomap::OcTreeKey& k : s.ray) s.free_keys.insert(pack(k));
     octomap::OcTreeKey end_key;
     if (!tree_->coordToKeyChecked(end, end_key)) continue;

@@ -73,8 +73,10 @@ struct ScanInsertStats {
   std::size_t points_in = 0;         // points in the cloud
   std::size_t points_valid = 0;      // finite returns at or beyond min_range_m
   std::size_t points_no_return = 0;  // non-finite points cast as free rays (clear_no_return_rays)
-  std::size_t points_after_filter = 0;      // ray end points after the voxel filter
-  std::size_t points_inserted = 0;          // rays cast (after the max_points_per_scan cap)
+  std::size_t points_after_filter = 0;  // ray end points after the voxel filter
+  // Rays cast: after the max_points_per_scan cap, less any leaving the octree's key range
+  // (+-6.5 km at 0.2 m) or from an origin outside it.
+  std::size_t points_inserted = 0;
   std::size_t free_voxels_updated = 0;      // distinct voxels updated as free
   std::size_t occupied_voxels_updated = 0;  // distinct voxels updated as occupied
   // World-frame box covering every voxel the update touched, aligned to voxel faces; empty
