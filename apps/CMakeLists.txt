@@ -17,7 +17,7 @@ add_library(hero_fly
 hero_target_defaults(hero_fly)
 target_link_libraries(hero_fly
   PUBLIC hero_estimation hero_controllers hero_sim_world hero_sim_vehicle hero_sim_environment
-         hero_sim_odometry hero_sim_sensors
+         hero_sim_odometry hero_sim_sensors hero_planners_local hero_planners_landing
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 add_executable(hero

@@ -10,12 +10,3 @@ target_link_libraries(hero_planners_local
   PUBLIC hero_estimation hero_controllers Eigen3::Eigen
   PRIVATE pcl_common)
 
-# `hero fly` (apps/fly) flies these behaviours closed loop. Its library is declared in
-# apps/CMakeLists.txt, which this module does not own; the link is added once that file has been
-# read (the end of the top-level directory).
-function(hero_link_planners_into_fly)
-  if(TARGET hero_fly)
-    target_link_libraries(hero_fly PUBLIC hero_planners_local hero_planners_landing)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL hero_link_planners_into_fly)
