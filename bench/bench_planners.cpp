@@ -6,11 +6,19 @@
 // hides the goal). Default planner (RRTConnect + simplification, 0.1 m checks) and world (sphere
 // 0.4 m + 0.2 m margin, unknown occupied, bounds = the map's known box). Each iteration uses the
 // next seed, so the figure covers many sampling sequences. Target: median below 50 ms.
-// BM_PlanGlobal/1: the recorded geb079 map (8 cm voxels, unknown free, sphere 0.3 + 0.1 m, 0.05 m
-// checks), from the corridor (-4, -0.2, 1) through a door to (1.97, 4.96, 1.36); skipped when the
-// data is absent.
+// BM_PlanGlobal/1: about 55 m through the recorded geb079 map (8 cm voxels, unknown free, sphere
+// 0.25 + 0.1 m, 0.05 m checks), from the corridor's east end (26.2, 0.6, 1.4) to a room south of
+// the corridor at (1.6, -2.7, 1.3). The corridor is narrowed at x = 11.4 m (free centres only for
+// spheres up to about 0.38 m in all, hence 0.25 + 0.1 rather than the door scenario's 0.3 + 0.1),
+// and the goal room's door is too narrow even for that, so the plan runs west along the corridor
+// and then around the building's west end through unmapped space, which this world counts as
+// free. The scanned free space spans only about 34 m for this sphere, so no 50 m plan in geb079
+// stays inside it.
+// BM_PlanGlobal/2: geb079 with sphere 0.3 + 0.1 m, from the corridor (-4, -0.2, 1) through a door
+// to (1.97, 4.96, 1.36) (9.3 m). Both geb079 arguments are skipped when the data is absent.
 // BM_CollisionSnapshot/<map>: building the collision world (FCL octree + clearance grid) from a
-// snapshot, /<map>/1 including the copy of the map the snapshot is.
+// snapshot, /<map>/1 including the copy of the map the snapshot is; /1 is geb079 with the door
+// scenario's world (sphere 0.3 + 0.1 m).
 // BM_CollisionQuery/<exact>: one stateFree in the mine_entrance world at random points within
 // 2.5 m of the adit's centreline, with the clearance grid (0) or by the exact FCL test (1).
 #include <benchmark/benchmark.h>
@@ -73,8 +81,14 @@ Scenario scenario(int which) {
     s.world.margin_m = 0.1;
     s.world.unknown_is_occupied = false;
     s.planner.validity_resolution_m = 0.05;
-    s.start = Eigen::Vector3d(-4.0, -0.2, 1.0);
-    s.goal = Eigen::Vector3d(1.97, 4.96, 1.36);
+    if (which == 1) {
+      s.world.vehicle.radius_m = 0.25;
+      s.start = Eigen::Vector3d(26.2, 0.6, 1.4);
+      s.goal = Eigen::Vector3d(1.6, -2.7, 1.3);
+    } else {
+      s.start = Eigen::Vector3d(-4.0, -0.2, 1.0);
+      s.goal = Eigen::Vector3d(1.97, 4.96, 1.36);
+    }
   }
   return s;
 }
@@ -104,10 +118,10 @@ void BM_PlanGlobal(benchmark::State& state) {
   state.counters["length_m"] = solved > 0.0 ? length / solved : 0.0;
   state.counters["waypoints"] = solved > 0.0 ? waypoints / solved : 0.0;
 }
-BENCHMARK(BM_PlanGlobal)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanGlobal)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 void BM_CollisionSnapshot(benchmark::State& state) {
-  const Scenario s = scenario(static_cast<int>(state.range(0)));
+  const Scenario s = scenario(state.range(0) == 0 ? 0 : 2);
   if (!s.map) {
     state.SkipWithError("recorded data missing: octomap/geb079.bt (set HERO_DATA_DIR)");
     return;
