@@ -231,7 +231,8 @@ TEST(LidarModel, ScanEqualsOneCastRayPerBeam) {
   }
 }
 
-// The noise is drawn after the cast in beam order: any number of cast threads gives the same scan.
+// The noise is drawn in beam order and applied per chunk by whichever thread cast it (the caller
+// for chunks cast before the draws were done): any number of cast threads gives the same scan.
 TEST(LidarModel, ScanDoesNotDependOnCastThreads) {
   EnvironmentConditions env;
   env.dust_density = 0.3;
@@ -247,7 +248,7 @@ TEST(LidarModel, ScanDoesNotDependOnCastThreads) {
     return out;
   };
   const std::vector<float> one = run(1);
-  for (int threads : {2, 4}) {
+  for (int threads : {2, 4, 16}) {
     const std::vector<float> many = run(threads);
     ASSERT_EQ(one.size(), many.size());
     EXPECT_EQ(0, std::memcmp(one.data(), many.data(), one.size() * sizeof(float))) << threads;
