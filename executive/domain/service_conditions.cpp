@@ -19,8 +19,7 @@ void WaitLanded::finishBuild() {
 }
 
 NodeStatus WaitLanded::onStart() {
-  const TimeUs timeout_us = detail::durationUs(timeout_msec_, *this, "timeout_msec");
-  deadline_us_ = timeout_us == 0 ? 0 : nowUs() + timeout_us;
+  limit_.start(nowUs(), detail::durationUs(timeout_msec_, *this, "timeout_msec"));
   return decide();
 }
 
@@ -30,7 +29,7 @@ NodeStatus WaitLanded::onRunning() {
 
 NodeStatus WaitLanded::decide() const {
   if (lander_->landed()) return NodeStatus::Success;
-  if (deadline_us_ != 0 && nowUs() >= deadline_us_) return NodeStatus::Failure;
+  if (limit_.expired(nowUs())) return NodeStatus::Failure;
   return NodeStatus::Running;
 }
 

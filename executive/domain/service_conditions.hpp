@@ -7,6 +7,7 @@
 //   WaitLanded [timeout_msec]   RUNNING until landed (SUCCESS); FAILURE after timeout_msec
 //                               (0: no limit, the default)
 #include "executive/bt/tree_node.hpp"
+#include "executive/domain/wait_limit.hpp"
 #include "mobility_services/service_interfaces.hpp"
 
 namespace hero::bt::domain {
@@ -53,7 +54,7 @@ class WaitLanded final : public StatefulActionNode {
 
   const mobility::Lander* lander_;
   Input<std::int64_t> timeout_msec_;
-  TimeUs deadline_us_ = 0;  // 0: no timeout
+  WaitLimit limit_;
 };
 
 }  // namespace hero::bt::domain

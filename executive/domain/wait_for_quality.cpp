@@ -24,8 +24,7 @@ void WaitForQuality::finishBuild() {
 }
 
 NodeStatus WaitForQuality::onStart() {
-  const TimeUs timeout_us = detail::durationUs(timeout_msec_, *this, "timeout_msec");
-  deadline_us_ = timeout_us == 0 ? 0 : nowUs() + timeout_us;
+  limit_.start(nowUs(), detail::durationUs(timeout_msec_, *this, "timeout_msec"));
   return decide();
 }
 
@@ -38,7 +37,7 @@ NodeStatus WaitForQuality::decide() {
   if (watch_.availableFor(now, detail::durationUs(hold_msec_, *this, "hold_msec"))) {
     return NodeStatus::Success;
   }
-  if (deadline_us_ != 0 && now >= deadline_us_) return NodeStatus::Failure;
+  if (limit_.expired(now)) return NodeStatus::Failure;
   return NodeStatus::Running;
 }
 

@@ -7,6 +7,7 @@
 // estimate has held Global quality for a while.
 #include "executive/bt/tree_node.hpp"
 #include "executive/domain/service_watch.hpp"
+#include "executive/domain/wait_limit.hpp"
 
 namespace hero::bt::domain {
 
@@ -27,7 +28,7 @@ class WaitForQuality final : public StatefulActionNode {
   ServiceWatch watch_;
   Input<std::int64_t> hold_msec_;
   Input<std::int64_t> timeout_msec_;
-  TimeUs deadline_us_ = 0;  // 0: no timeout
+  WaitLimit limit_;
 };
 
 }  // namespace hero::bt::domain
