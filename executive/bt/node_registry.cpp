@@ -5,8 +5,9 @@
 namespace hero::bt {
 
 bool isForbiddenNodeName(std::string_view name) {
-  static constexpr std::string_view kReserved[] = {"root", "BehaviorTree", "TreeNodesModel", "include", "SubTree",
-                                                   "Action", "Condition", "Control", "Decorator"};
+  static constexpr std::string_view kReserved[] = {"root",      "BehaviorTree", "TreeNodesModel",
+                                                   "include",   "SubTree",      "Action",
+                                                   "Condition", "Control",      "Decorator"};
   if (name.empty() || name.front() == '_') return true;
   for (std::string_view r : kReserved) {
     if (name == r) return true;
@@ -16,9 +17,11 @@ bool isForbiddenNodeName(std::string_view name) {
 
 void NodeRegistry::add(NodeManifest manifest) {
   if (isForbiddenNodeName(manifest.id)) {
-    throw std::invalid_argument("node type id '" + manifest.id + "' is empty, reserved or starts with '_'");
+    throw std::invalid_argument("node type id '" + manifest.id +
+                                "' is empty, reserved or starts with '_'");
   }
-  if (!manifest.create) throw std::invalid_argument("node type '" + manifest.id + "' has no constructor");
+  if (!manifest.create)
+    throw std::invalid_argument("node type '" + manifest.id + "' has no constructor");
   const std::string id = manifest.id;
   if (!manifests_.emplace(id, std::move(manifest)).second) {
     throw std::invalid_argument("node type '" + id + "' is registered twice");
