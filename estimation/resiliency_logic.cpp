@@ -231,6 +231,27 @@ int ResiliencyLogic::streamIndex(std::string_view name) const {
   return -1;
 }
 
+int ResiliencyLogic::requestReinit(bool failed, std::span<const std::string> names, TimeUs now_us,
+                                   std::string_view reason) {
+  Impl& m = *impl_;
+  std::vector<bool> ask(m.streams.size(), false);
+  for (const std::string& name : names) {
+    const int i = streamIndex(name);
+    if (i < 0) {
+      throw std::invalid_argument("re-init request: no stream named '" + name + "'");
+    }
+    ask[static_cast<std::size_t>(i)] = true;
+  }
+  int asked = 0;
+  for (std::size_t i = 0; i < m.streams.size(); ++i) {
+    StreamRuntime& s = m.streams[i];
+    if (!ask[i] && !(failed && s.sup.state() != StreamState::Healthy)) continue;
+    s.sup.requestReinit(now_us, std::string(reason), m.log);
+    ++asked;
+  }
+  return asked;
+}
+
 bool ResiliencyLogic::addOdometry(int index, const OdometrySample& sample) {
   Impl& m = *impl_;
   if (index < 0 || index >= streamCount()) {

@@ -8,6 +8,7 @@
 // constructor no steady-state call allocates: events and requests allocate only when they happen.
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "estimation/hero_state.hpp"
@@ -39,6 +40,14 @@ class ResiliencyLogic {
   // Advances the logic to `now_us`: time-based checks, state machine, selection, output.
   const HeroState& update(TimeUs now_us);
   const HeroState& state() const;
+
+  // Asks streams to re-initialise now (the executive's RequestReinit): every stream that is not
+  // Healthy when `failed` is true, plus the streams named in `names`. Each gets a fresh attempt
+  // budget and its request is sent by the next update() (see StreamSupervisor::requestReinit).
+  // Returns how many streams were asked; throws std::invalid_argument for a name no stream has
+  // (before asking any). Allocates (rare: a mission-level action).
+  int requestReinit(bool failed, std::span<const std::string> names, TimeUs now_us,
+                    std::string_view reason);
 
   // Events and re-init requests produced since the last clear; the caller drains them.
   std::span<const ResiliencyEvent> events() const;

@@ -59,6 +59,15 @@ void StreamSupervisor::sampleArrived(TimeUs now_us) {
   }
 }
 
+void StreamSupervisor::requestReinit(TimeUs now_us, const std::string& why, EventLog& log) {
+  status_.reinit_attempts = 0;
+  status_.gave_up = false;
+  if (status_.state != StreamState::Failed) {
+    transition(now_us, StreamState::Failed, "re-init asked for: " + why, log);
+  }
+  next_request_us_ = now_us;
+}
+
 bool StreamSupervisor::restartsByPublishing(TimeUs now_us) const {
   return status_.state == StreamState::Reinitializing && !cfg_.reinit.expect_reset &&
          now_us > request_sent_us_;

@@ -32,6 +32,11 @@ class StreamSupervisor {
   // For a stream that cannot report resets (expect_reset false), a sample after the re-init request
   // is its restart: the caller then treats it as one (restarted()).
   bool restartsByPublishing(TimeUs now_us) const;
+  // Someone outside the logic (the executive, e.g. landed with the dust settled) asks for a
+  // re-initialisation now: the stream gets a fresh attempt budget (a stream that gave up is asked
+  // again), leaves Healthy/Probation/Reinitializing for Failed, and its request goes out at the
+  // next step, whatever its back-off.
+  void requestReinit(TimeUs now_us, const std::string& why, EventLog& log);
   // Time passes: probation promotion, back-off expiry (sends the request), re-init timeout.
   // `vouched`: the other streams have had a chance to compare this one and found it consistent
   // (or there is no one to compare it with); a stream is not promoted before that.

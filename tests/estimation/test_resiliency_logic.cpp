@@ -319,3 +319,26 @@ TEST(ResiliencyLogic, ConsensusPullsTheSelectedStreamsDriftTowardsTheOthers) {
     }
   }
 }
+
+TEST(ResiliencyLogic, AnOutsideReinitRequestAsksTheNamedAndTheFailedStreams) {
+  Scenario sc(config(3));
+  sc.run(10'000'000);
+  ASSERT_TRUE(sc.requests.empty());
+  // All Healthy: 'failed' alone asks nobody.
+  const std::vector<std::string> none;
+  EXPECT_EQ(sc.logic.requestReinit(true, none, sc.t_us, "after landing"), 0);
+  // By name: the stream leaves Healthy and its request goes out at the next update.
+  const std::vector<std::string> s1{"s1"};
+  EXPECT_EQ(sc.logic.requestReinit(true, s1, sc.t_us, "after landing"), 1);
+  sc.logic.update(sc.t_us);
+  sc.record(sc.logic.state());
+  ASSERT_EQ(sc.requests.size(), 1u);
+  EXPECT_EQ(sc.requests[0].stream, "s1");
+  EXPECT_EQ(sc.requests[0].attempt, 1u);
+  EXPECT_EQ(sc.logic.state().streams[1].state, StreamState::Reinitializing);
+  // Now s1 is not Healthy: 'failed' reaches it (again), and only it.
+  EXPECT_EQ(sc.logic.requestReinit(true, none, sc.t_us, "again"), 1);
+  const std::vector<std::string> bad{"s0", "nope"};
+  EXPECT_THROW(sc.logic.requestReinit(false, bad, sc.t_us, "typo"), std::invalid_argument);
+  EXPECT_EQ(sc.logic.state().streams[0].state, StreamState::Healthy);  // nothing asked
+}

@@ -123,3 +123,41 @@ TEST(StreamSupervisor, ProbationWaitsUntilPeersVouchForTheStream) {
   s.step(5'100'000, true, log);
   EXPECT_EQ(s.state(), StreamState::Healthy);
 }
+
+TEST(StreamSupervisor, AnOutsideRequestRevivesAStreamThatGaveUpAndSkipsTheBackOff) {
+  const StreamConfig c = config();
+  StreamSupervisor s(c);
+  EventLog log;
+  s.sampleArrived(0);
+  s.step(2'000'000, true, log);
+  s.fail(2'000'000, kBad, log);
+  s.step(2'500'000, true, log);
+  s.step(3'500'000, true, log);
+  s.step(4'500'000, true, log);
+  s.step(5'500'000, true, log);
+  ASSERT_TRUE(s.status().gave_up);
+  ASSERT_EQ(log.requests.size(), 2u);
+  s.requestReinit(60'000'000, "landed, dust settled", log);
+  EXPECT_FALSE(s.status().gave_up);
+  EXPECT_EQ(s.state(), StreamState::Failed);
+  s.step(60'000'000, true, log);  // no back-off: the request goes out at once
+  ASSERT_EQ(log.requests.size(), 3u);
+  EXPECT_EQ(log.requests[2].attempt, 1u);  // a fresh budget
+  EXPECT_EQ(s.state(), StreamState::Reinitializing);
+}
+
+TEST(StreamSupervisor, AnOutsideRequestTakesAHealthyStreamThroughReinit) {
+  const StreamConfig c = config();
+  StreamSupervisor s(c);
+  EventLog log;
+  s.sampleArrived(0);
+  s.step(2'000'000, true, log);
+  ASSERT_EQ(s.state(), StreamState::Healthy);
+  s.requestReinit(3'000'000, "asked by name", log);
+  EXPECT_EQ(s.state(), StreamState::Failed);
+  EXPECT_NE(log.events.back().reason.find("asked by name"), std::string::npos);
+  s.step(3'000'000, true, log);
+  ASSERT_EQ(log.requests.size(), 1u);
+  s.restarted(3'200'000, 1, log);
+  EXPECT_EQ(s.state(), StreamState::Probation);
+}
