@@ -7,6 +7,6 @@ add_library(hero_planners_local
 )
 hero_target_defaults(hero_planners_local)
 target_link_libraries(hero_planners_local
-  PUBLIC hero_estimation hero_controllers Eigen3::Eigen
+  PUBLIC hero_estimation hero_controllers hero_mobility_services Eigen3::Eigen
   PRIVATE pcl_common)
 

@@ -27,15 +27,15 @@
 #include "controllers/control_setpoint.hpp"
 #include "estimation/hero_state.hpp"
 #include "estimation/time.hpp"
+#include "mobility_services/service_interfaces.hpp"
 #include "planners/local/corridor_estimator.hpp"
 
 namespace hero::planners {
 
-enum class WallMode : std::uint8_t {
-  Centre = 0,  // stay on the corridor's centre line
-  Left = 1,    // hold wall_distance_m from the left wall
-  Right = 2,   // hold wall_distance_m from the right wall
-};
+// What the wall follower keeps to: the mobility service's own WallSide (one enum for the tree's
+// WallFollow side, the service interface and the behaviour). Centre: the corridor's centre line;
+// Left / Right: wall_distance_m from that wall.
+using WallMode = mobility::WallSide;
 const char* toString(WallMode mode);
 
 enum class LocalStatus : std::uint8_t {

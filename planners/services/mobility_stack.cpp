@@ -583,9 +583,7 @@ ControlSetpoint MobilityStack::stepLocal(Command& c, TimeUs now_us,
         c.begun = true;
         WallFollowParams p = params_.wall_follow;
         p.speed_m_s = c.value;
-        p.mode = c.side == mobility::WallSide::Left    ? WallMode::Left
-                 : c.side == mobility::WallSide::Right ? WallMode::Right
-                                                       : WallMode::Centre;
+        p.mode = c.side;
         wall_follower_ = WallFollower(p);
       }
       const LocalCommand cmd = wall_follower_.update(corridor_, state, now_us);
