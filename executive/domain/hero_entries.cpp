@@ -17,14 +17,6 @@ constexpr std::array<std::string_view, mobility::kMobilityServiceCount> kService
     "service_global_since_us", "service_local_since_us", "service_zhold_since_us",
     "service_attitude_since_us", "service_open_loop_land_since_us"};
 
-void declare(LoadOptions& options, std::string_view key, ValueType type) {
-  const auto [it, inserted] = options.root_entries.emplace(std::string(key), type);
-  if (!inserted && it->second != type) {
-    throw std::invalid_argument("root entry '" + it->first + "' is declared as " +
-                                toString(it->second) + ", but HeRO writes it as " + toString(type));
-  }
-}
-
 }  // namespace
 
 bool isGood(const estimation::QualityVector& q, QualityField f) {
@@ -51,18 +43,29 @@ std::string_view serviceKey(mobility::MobilityService s) {
   return kServiceKeys[static_cast<std::size_t>(s)];
 }
 
+void declareRootEntry(LoadOptions& options, std::string_view key, ValueType type,
+                      std::string_view writer) {
+  const auto [it, inserted] = options.root_entries.emplace(std::string(key), type);
+  if (!inserted && it->second != type) {
+    throw std::invalid_argument("root entry '" + it->first + "' is declared as " +
+                                toString(it->second) + ", but " + std::string(writer) +
+                                " writes it as " + toString(type));
+  }
+}
+
 std::string_view serviceSinceKey(mobility::MobilityService s) {
   return kServiceSinceKeys[static_cast<std::size_t>(s)];
 }
 
 void declareHeroEntries(LoadOptions& options) {
-  for (std::string_view key : kQualityKeys) declare(options, key, ValueType::Bool);
-  for (std::string_view key : kServiceKeys) declare(options, key, ValueType::Bool);
-  for (std::string_view key : kServiceSinceKeys) declare(options, key, ValueType::Int);
-  declare(options, kBestServiceKey, ValueType::Int);
-  declare(options, kHeroValidKey, ValueType::Bool);
-  declare(options, kHeroStampKey, ValueType::Int);
-  declare(options, kSelectedStreamKey, ValueType::Int);
+  for (std::string_view key : kQualityKeys) declareRootEntry(options, key, ValueType::Bool, "HeRO");
+  for (std::string_view key : kServiceKeys) declareRootEntry(options, key, ValueType::Bool, "HeRO");
+  for (std::string_view key : kServiceSinceKeys)
+    declareRootEntry(options, key, ValueType::Int, "HeRO");
+  declareRootEntry(options, kBestServiceKey, ValueType::Int, "HeRO");
+  declareRootEntry(options, kHeroValidKey, ValueType::Bool, "HeRO");
+  declareRootEntry(options, kHeroStampKey, ValueType::Int, "HeRO");
+  declareRootEntry(options, kSelectedStreamKey, ValueType::Int, "HeRO");
 }
 
 Entry* heroEntry(Blackboard& bb, std::string_view key, ValueType type) {

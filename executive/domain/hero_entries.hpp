@@ -49,6 +49,12 @@ inline constexpr std::string_view kSelectedStreamKey = "hero_selected_stream";  
 // holds one of the keys with another type.
 void declareHeroEntries(LoadOptions& options);
 
+// Adds one root entry to options.root_entries; std::invalid_argument naming `writer` (who writes
+// the entry, for the message) when the key is already declared with another type. Shared by every
+// declaration of executive-written entries.
+void declareRootEntry(LoadOptions& options, std::string_view key, ValueType type,
+                      std::string_view writer);
+
 // The entry for a HeRO key on the root blackboard above `bb` (declared with `type` there if the
 // tree did not declare it). Throws TypeConflict when the tree uses the key with another type. Load
 // time only: the writer and the domain conditions call it once and keep the pointer.

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "executive/bt/tick_error.hpp"
+#include "executive/domain/hero_entries.hpp"
 
 namespace hero::bt::domain {
 
@@ -46,21 +47,6 @@ constexpr std::string_view kFailedStreamsKey = "svc_failed_streams";
 constexpr std::string_view kReinitRequestsKey = "svc_reinit_requests";
 constexpr std::string_view kReinitStreamsKey = "svc_reinit_streams";
 
-void declare(LoadOptions& options, std::string_view key, ValueType type) {
-  const auto [it, inserted] = options.root_entries.emplace(std::string(key), type);
-  if (!inserted && it->second != type) {
-    throw std::invalid_argument("root entry '" + it->first + "' is declared as " +
-                                toString(it->second) + ", but the scripted services use it as " +
-                                toString(type));
-  }
-}
-
-void write(Entry& e, const Value& v) {
-  e.value = v;
-  e.has_value = true;
-  ++e.sequence;
-}
-
 }  // namespace
 
 // The whole double: the entries it reads and writes, the current command of each service, and
@@ -96,7 +82,7 @@ struct ScriptedServices::State {
     requireBound();
     const auto i = static_cast<std::size_t>(s);
     current[i] = {++issued[i], c};
-    write(*commands[i], Value::ofString(std::string(kCommandNames[static_cast<std::size_t>(c)])));
+    assign(*commands[i], Value::ofString(std::string(kCommandNames[static_cast<std::size_t>(c)])));
     return current[i].id;
   }
 
@@ -105,7 +91,7 @@ struct ScriptedServices::State {
     const auto i = static_cast<std::size_t>(s);
     if (id == 0 || current[i].id != id) return;
     current[i].id = 0;
-    write(*commands[i], Value::ofString(""));
+    assign(*commands[i], Value::ofString(""));
   }
 
   CommandStatus status(Svc s, CommandId id) const {
@@ -129,8 +115,8 @@ struct ScriptedServices::State {
     const auto count = [](const Entry& e) { return e.has_value ? e.value.i : std::int64_t{0}; };
     const std::int64_t asked = static_cast<std::int64_t>(selection.names.size()) +
                                (selection.failed ? count(*failed_streams) : 0);
-    write(*reinit_requests, Value::ofInt(count(*reinit_requests) + 1));
-    write(*reinit_streams, Value::ofInt(count(*reinit_streams) + asked));
+    assign(*reinit_requests, Value::ofInt(count(*reinit_requests) + 1));
+    assign(*reinit_streams, Value::ofInt(count(*reinit_streams) + asked));
     return static_cast<int>(asked);
   }
 
@@ -200,33 +186,33 @@ ScriptedServices::ScriptedServices() : state_(std::make_unique<State>()) {}
 ScriptedServices::~ScriptedServices() = default;
 
 void ScriptedServices::declareEntries(LoadOptions& options) {
-  for (std::string_view key : kResultKeys) declare(options, key, ValueType::String);
-  for (std::string_view key : kCommandKeys) declare(options, key, ValueType::String);
-  declare(options, kLandedKey, ValueType::Bool);
-  declare(options, kExplorationDoneKey, ValueType::Bool);
-  declare(options, kFailedStreamsKey, ValueType::Int);
-  declare(options, kReinitRequestsKey, ValueType::Int);
-  declare(options, kReinitStreamsKey, ValueType::Int);
+  for (std::string_view key : kResultKeys)
+    declareRootEntry(options, key, ValueType::String, "the scripted services");
+  for (std::string_view key : kCommandKeys)
+    declareRootEntry(options, key, ValueType::String, "the scripted services");
+  declareRootEntry(options, kLandedKey, ValueType::Bool, "the scripted services");
+  declareRootEntry(options, kExplorationDoneKey, ValueType::Bool, "the scripted services");
+  declareRootEntry(options, kFailedStreamsKey, ValueType::Int, "the scripted services");
+  declareRootEntry(options, kReinitRequestsKey, ValueType::Int, "the scripted services");
+  declareRootEntry(options, kReinitStreamsKey, ValueType::Int, "the scripted services");
 }
 
 void ScriptedServices::bind(Blackboard& bb) {
-  Blackboard* root = &bb;
-  while (root->parent() != nullptr) root = root->parent();
   State& s = *state_;
   for (std::size_t i = 0; i < kCommandCount; ++i) {
-    s.results[i] = root->declare(kResultKeys[i], ValueType::String);
+    s.results[i] = heroEntry(bb, kResultKeys[i], ValueType::String);
   }
   for (std::size_t i = 0; i < kSvcCount; ++i) {
-    s.commands[i] = root->declare(kCommandKeys[i], ValueType::String);
-    write(*s.commands[i], Value::ofString(""));
+    s.commands[i] = heroEntry(bb, kCommandKeys[i], ValueType::String);
+    assign(*s.commands[i], Value::ofString(""));
   }
-  s.landed = root->declare(kLandedKey, ValueType::Bool);
-  s.exploration_done = root->declare(kExplorationDoneKey, ValueType::Bool);
-  s.failed_streams = root->declare(kFailedStreamsKey, ValueType::Int);
-  s.reinit_requests = root->declare(kReinitRequestsKey, ValueType::Int);
-  s.reinit_streams = root->declare(kReinitStreamsKey, ValueType::Int);
-  write(*s.reinit_requests, Value::ofInt(0));
-  write(*s.reinit_streams, Value::ofInt(0));
+  s.landed = heroEntry(bb, kLandedKey, ValueType::Bool);
+  s.exploration_done = heroEntry(bb, kExplorationDoneKey, ValueType::Bool);
+  s.failed_streams = heroEntry(bb, kFailedStreamsKey, ValueType::Int);
+  s.reinit_requests = heroEntry(bb, kReinitRequestsKey, ValueType::Int);
+  s.reinit_streams = heroEntry(bb, kReinitStreamsKey, ValueType::Int);
+  assign(*s.reinit_requests, Value::ofInt(0));
+  assign(*s.reinit_streams, Value::ofInt(0));
   s.current = {};
 }
 
