@@ -16,4 +16,15 @@ const char* toString(CommandStatus s) {
   return "?";
 }
 
+std::string_view toString(WallSide side) {
+  return kWallSideNames[static_cast<std::size_t>(side)];
+}
+
+std::optional<WallSide> parseWallSide(std::string_view text) {
+  for (std::size_t i = 0; i < kWallSideNames.size(); ++i) {
+    if (kWallSideNames[i] == text) return static_cast<WallSide>(i);
+  }
+  return std::nullopt;
+}
+
 }  // namespace hero::mobility

@@ -17,8 +17,11 @@
 //   tree may start one service and stop another in either order within a tick.
 // - Calls come from the executive's thread, between (or during) ticks; nothing here blocks.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hero::mobility {
@@ -48,6 +51,12 @@ class GlobalNavigator {
 
 // Which wall a wall-following run keeps its distance to.
 enum class WallSide : std::uint8_t { Centre = 0, Left, Right };
+
+// The one spelling of the sides (trees, mission files, logs), indexed by the enum's value.
+inline constexpr std::array<std::string_view, 3> kWallSideNames{"centre", "left", "right"};
+std::string_view toString(WallSide side);
+// The inverse of toString (exact); nothing for any other text.
+std::optional<WallSide> parseWallSide(std::string_view text);
 
 // Local: behaviors that need velocities but no position — and the altitude hold of ZHold, which
 // needs only height and vertical velocity.

@@ -105,12 +105,12 @@ Segment parseSegment(Reader& r, std::size_t index) {
       }
       r.number("speed_m_s", s.speed_m_s, 0.05, 5.0);
       const std::string mode = r.text("mode", false);
-      if (mode == "left") {
-        s.wall_mode = planners::WallMode::Left;
-      } else if (mode == "right") {
-        s.wall_mode = planners::WallMode::Right;
-      } else if (!mode.empty() && mode != "centre") {
-        r.failKey(r.get("mode"), "mode", "expected centre, left or right, got '" + mode + "'");
+      if (!mode.empty()) {
+        if (const auto side = mobility::parseWallSide(mode)) {
+          s.wall_mode = *side;
+        } else {
+          r.failKey(r.get("mode"), "mode", "expected centre, left or right, got '" + mode + "'");
+        }
       }
       r.number("wall_distance_m", s.wall_distance_m, 0.3, 20.0);
       r.number("stop_distance_m", s.stop_distance_m, 0.5, 20.0);

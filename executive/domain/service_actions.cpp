@@ -24,8 +24,6 @@ constexpr detail::DoubleRule kSpeedRule{[](double v) { return v > 0.0 && v <= 20
 constexpr detail::DoubleRule kCoordinateRule{[](double) { return true; },
                                              "a finite coordinate in metres"};
 
-constexpr std::array<std::string_view, 3> kSideNames{"centre", "left", "right"};
-
 }  // namespace
 
 NodeStatus ServiceCommandNode::onStart() {
@@ -95,14 +93,15 @@ mobility::CommandId NavigateTo::startCommand() {
 WallFollow::WallFollow(NodeConfig config, mobility::LocalBehavior* local)
     : CommandOf(std::move(config), local),
       speed_m_s_(input<double>("speed_m_s")),
-      side_(static_cast<mobility::WallSide>(choiceIndex(binding("side"), "side", kSideNames))) {}
+      side_(static_cast<mobility::WallSide>(
+          choiceIndex(binding("side"), "side", mobility::kWallSideNames))) {}
 
 PortList WallFollow::ports() {
-  return {
-      InputPort<double>("speed_m_s", "forward speed along the tunnel (m/s)", "0.5"),
-      InputPort<std::string>(
-          "side", "centre the vehicle in the tunnel or keep to one wall: " + choiceList(kSideNames),
-          "centre")};
+  return {InputPort<double>("speed_m_s", "forward speed along the tunnel (m/s)", "0.5"),
+          InputPort<std::string>("side",
+                                 "centre the vehicle in the tunnel or keep to one wall: " +
+                                     choiceList(mobility::kWallSideNames),
+                                 "centre")};
 }
 
 void WallFollow::finishBuild() {

@@ -32,18 +32,6 @@ double yawOf(const Eigen::Quaterniond& q) {
 
 }  // namespace
 
-const char* toString(WallMode mode) {
-  switch (mode) {
-    case WallMode::Centre:
-      return "centre";
-    case WallMode::Left:
-      return "left";
-    case WallMode::Right:
-      return "right";
-  }
-  return "?";
-}
-
 const char* toString(LocalStatus status) {
   switch (status) {
     case LocalStatus::Following:

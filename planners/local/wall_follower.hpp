@@ -35,8 +35,8 @@ namespace hero::planners {
 // What the wall follower keeps to: the mobility service's own WallSide (one enum for the tree's
 // WallFollow side, the service interface and the behaviour). Centre: the corridor's centre line;
 // Left / Right: wall_distance_m from that wall.
+// Spelled by mobility::toString / parseWallSide.
 using WallMode = mobility::WallSide;
-const char* toString(WallMode mode);
 
 enum class LocalStatus : std::uint8_t {
   Following = 0,  // at the set speed along the axis

@@ -1,4 +1,5 @@
 #include "mobility_services/mobility_service.hpp"
+#include "mobility_services/service_interfaces.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,16 @@ TEST(MobilityService, OrderIsPreference) {
   EXPECT_LT(MobilityService::Local, MobilityService::ZHold);
   EXPECT_LT(MobilityService::ZHold, MobilityService::Attitude);
   EXPECT_LT(MobilityService::Attitude, MobilityService::OpenLoopLand);
+}
+
+TEST(WallSide, NamesRoundTripAndOthersAreRefused) {
+  for (WallSide s : {WallSide::Centre, WallSide::Left, WallSide::Right}) {
+    EXPECT_EQ(parseWallSide(toString(s)), s);
+  }
+  EXPECT_EQ(toString(WallSide::Left), "left");
+  EXPECT_FALSE(parseWallSide("Left").has_value());
+  EXPECT_FALSE(parseWallSide("center").has_value());
+  EXPECT_EQ(toString(CommandStatus::Succeeded), std::string("Succeeded"));
 }
 
 }  // namespace
