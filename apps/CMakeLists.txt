@@ -11,6 +11,7 @@ target_link_libraries(hero_replay PUBLIC hero_estimation hero_recorded PRIVATE y
 # hero_fly: the lockstep simulation of `hero fly` (mission files, runner, run folder).
 add_library(hero_fly
   fly/fly_mission.cpp
+  fly/sim_loop.cpp
   fly/fly_runner.cpp
   fly/fly_report.cpp
 )

@@ -6,20 +6,14 @@
 #include <limits>
 #include <numbers>
 
-#include "controllers/flight_controller.hpp"
-#include "estimation/resiliency_logic.hpp"
+#include "apps/fly/sim_loop.hpp"
 #include "planners/local/corridor_estimator.hpp"
 #include "planners/local/wall_follower.hpp"
-#include "sim/environment/environment.hpp"
-#include "sim/odometry/emulated_stream.hpp"
-#include "sim/sensors/imu_model.hpp"
 #include "sim/sensors/lidar_cloud.hpp"
-#include "sim/sensors/lidar_model.hpp"
 
 namespace hero::fly {
 namespace {
 
-constexpr TimeUs kStepUs = 1000;            // vehicle integration period handed to Quadrotor::step
 constexpr TimeUs kSettleUs = 1'000'000;     // segment errors are counted after this settling time
 constexpr TimeUs kInitWaitUs = 15'000'000;  // longest wait for a valid estimate before take-off
 constexpr TimeUs kStoppedUs = 1'000'000;    // a wall_follow stopped this long at an obstacle ends
@@ -32,23 +26,6 @@ double yawOf(const Eigen::Quaterniond& q) {
 
 Eigen::Matrix3d yawRotation(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-
-controllers::VehicleModel vehicleModelOf(const sim::QuadrotorParams& p) {
-  controllers::VehicleModel v;
-  v.mass_kg = p.mass_kg;
-  v.inertia_kg_m2 = p.inertia_kg_m2;
-  v.gravity_m_s2 = p.gravity_m_s2;
-  v.max_total_thrust_n =
-      4.0 * p.thrust_coeff_n_s2 * p.motor_speed_max_rad_s * p.motor_speed_max_rad_s;
-  v.motor_time_constant_s = p.motor_time_constant_s;
-  v.drag_n_s_m = p.drag_n_s_m;
-  // Half of what the rotors give around hover, so a torque request never eats the collective.
-  const double weight = p.mass_kg * p.gravity_m_s2;
-  const double lever_m = p.arm_length_m / std::sqrt(2.0);
-  v.max_torque_nm = {0.5 * lever_m * weight, 0.5 * lever_m * weight,
-                     0.5 * p.torque_coeff_n_m_s2 / p.thrust_coeff_n_s2 * weight};
-  return v;
 }
 
 // Where p_world is across the nearest tunnel of the world: the signed horizontal offset from the
@@ -114,136 +91,47 @@ struct ErrorStats {
 
 }  // namespace
 
-struct FlyRun::Impl {
+struct FlyRun::Impl final : SimClient {
   Impl(const FlyMission& mission, const sim::MineWorld& w)
-      : m(mission),
-        world(w),
-        quad(m.vehicle,
-             sim::VehicleWorld{[&w](double x, double y) { return w.floorHeightAt(x, y); },
-                               [&w](const Eigen::Vector3d& p) { return w.isFree(p); }}),
-        env(m.environment),
-        imu(m.imu, m.seed * 7919 + 1),
-        logic(m.resiliency),
-        controller(makeControllerParams(m)) {
-    state = quad.restingAt(m.start_x_m, m.start_y_m, m.start_yaw_rad, 0);
-    if (!world.isFree(state.p_world)) {
-      throw MissionError(m.source + ": the start (" + std::to_string(m.start_x_m) + ", " +
-                         std::to_string(m.start_y_m) + ") is not in free space of " +
-                         world.description().name);
-    }
-    p0 = state.p_world;
-    R0 = yawRotation(m.start_yaw_rad);
-    for (std::size_t i = 0; i < m.emulated_streams.size(); ++i) {
-      streams.emplace_back(m.emulated_streams[i], m.seed * 1'000'003 + 17 * (i + 1));
-      const int index = logic.streamIndex(m.emulated_streams[i].name);
-      if (index < 0)
-        throw MissionError("stream '" + m.emulated_streams[i].name + "' not configured");
-      logic_index.push_back(index);
-    }
+      : m(mission), world(w), loop(mission, w, usesLidar(mission)) {
     for (const auto& sc : m.resiliency.streams) result.stream_names.push_back(sc.name);
-    samples.reserve(64);
-    control_period_us = static_cast<TimeUs>(std::llround(1e6 / m.controller_rate_hz));
-    imu_period_us = static_cast<TimeUs>(std::llround(1e6 / m.imu.rate_hz));
-    row_period_us = static_cast<TimeUs>(std::llround(1e6 / m.csv_rate_hz));
-    if (usesLidar(m)) {
-      lidar = std::make_unique<sim::LidarModel>(world, sim::LidarParams{}, m.seed * 104'729 + 3);
-      lidar_period_us = static_cast<TimeUs>(std::llround(1e6 / lidar->params().rate_hz));
+    if (const sim::LidarModel* lidar = loop.lidar()) {
       corridor_estimator.reserve(static_cast<std::size_t>(lidar->params().rings) *
                                  static_cast<std::size_t>(lidar->params().columns));
     }
-    max_us = static_cast<TimeUs>(m.max_duration_s * 1e6);
     result.rows.reserve(
         static_cast<std::size_t>(std::min(m.max_duration_s * m.csv_rate_hz, 200'000.0)) + 2);
   }
 
-  static controllers::ControllerParams makeControllerParams(const FlyMission& m) {
-    controllers::ControllerParams p = m.controller;
-    p.vehicle = vehicleModelOf(m.vehicle);
-    p.nominal_dt_s = 1.0 / m.controller_rate_hz;
-    return p;
-  }
-
   // Truth in the mission frame.
-  Eigen::Vector3d missionPosition() const { return R0.transpose() * (state.p_world - p0); }
-  Eigen::Vector3d missionVelocity() const { return R0.transpose() * state.v_world; }
-  double missionYaw() const { return yawOf(state.q_world_body) - m.start_yaw_rad; }
-  double heightAboveFloor() const {
-    return state.p_world.z() - world.floorHeightAt(state.p_world.x(), state.p_world.y());
-  }
+  Eigen::Vector3d missionPosition() const { return loop.missionPosition(); }
+  Eigen::Vector3d missionVelocity() const { return loop.missionVelocity(); }
+  double missionYaw() const { return loop.missionYaw(); }
+  double heightAboveFloor() const { return loop.heightAboveFloor(); }
+  TimeUs now() const { return loop.now(); }
+  controllers::ControllerStatus controllerStatus() const { return loop.controllerStatus(); }
 
   void step() {
-    t += kStepUs;
-    state = quad.step(state, wrench, kStepUs);
-    if (state.crash) {
+    loop.step(*this);
+    if (loop.crashed()) {
       result.crashed = true;
-      result.crash = state.crash;
+      result.crash = loop.truth().crash;
       done = true;
-      return;
     }
-    const double thrust_over_weight =
-        quad.totalThrust(state.motor_speed_rad_s) / (m.vehicle.mass_kg * m.vehicle.gravity_m_s2);
-    const double height = heightAboveFloor();
-    env.step(t, state.p_world, std::max(0.0, height), thrust_over_weight);
-    const sim::EnvironmentConditions here = env.at(state.p_world);
-    dust_here = here.dust_density;
-    if (lidar && t >= next_scan_us) {
-      next_scan_us += lidar_period_us;
-      if (env.delivers(sim::SensorId::Lidar, t)) scanCorridor(here);
-    }
-
-    sim::EmulatedTruth truth;
-    truth.stamp_us = t;
-    truth.p_world = state.p_world;
-    truth.v_world = state.v_world;
-    truth.q_world_body = state.q_world_body;
-    truth.omega_body = state.omega_body;
-    truth.height_above_floor_m = std::max(0.0, height);
-    truth.landed = state.landed;
-    for (std::size_t i = 0; i < streams.size(); ++i) {
-      samples.clear();
-      streams[i].step(truth, here, env, samples);
-      for (const auto& s : samples) logic.addOdometry(logic_index[i], s);
-    }
-    // The IMU reports the mean of its period (as a real one filters and decimates internally),
-    // so a touchdown's short deceleration spike is seen whatever its phase.
-    imu_force_sum += quad.specificForceBody(state);
-    imu_rate_sum += state.omega_body;
-    ++imu_steps;
-    if (t >= next_imu_us) {
-      next_imu_us += imu_period_us;
-      const Eigen::Vector3d force = imu_force_sum / imu_steps;
-      const Eigen::Vector3d rate = imu_rate_sum / imu_steps;
-      imu_force_sum.setZero();
-      imu_rate_sum.setZero();
-      imu_steps = 0;
-      if (env.delivers(sim::SensorId::Imu, t)) logic.addImu(imu.measure(t, force, rate));
-    }
-    if (t >= next_control_us) {
-      next_control_us += control_period_us;
-      control();
-    }
-    if (t >= next_row_us) {
-      next_row_us += row_period_us;
-      record();
-    }
-    if (t >= max_us) done = true;
+    if (loop.timeUp()) done = true;
   }
 
-  // One LiDAR scan from the true pose; the corridor from it with the estimate's attitude (the
-  // latest HeroState, at most one controller period old).
-  void scanCorridor(const sim::EnvironmentConditions& here) {
-    Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
-    T_world_body.linear() = state.q_world_body.normalized().toRotationMatrix();
-    T_world_body.translation() = state.p_world;
-    lidar->scan(T_world_body, t, here, scan);
-    sim::toPointCloud(scan, cloud);
-    corridor = corridor_estimator.estimate(cloud, lidar->params().T_body_lidar, logic.state());
+  // The corridor from each scan with the estimate's attitude (the latest HeroState, at most one
+  // controller period old).
+  void onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud) override {
+    corridor =
+        corridor_estimator.estimate(cloud, loop.lidar()->params().T_body_lidar, loop.estimate());
   }
 
   // The true lateral offset from the nearest tunnel centre line, + left of where the vehicle faces.
   CentreLineOffset trueOffset() const {
-    CentreLineOffset c = nearestCentreLine(world.description(), state.p_world);
-    const double yaw = yawOf(state.q_world_body);
+    CentreLineOffset c = nearestCentreLine(world.description(), loop.truth().p_world);
+    const double yaw = yawOf(loop.truth().q_world_body);
     if (c.direction.dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw))) < 0.0) {
       c.offset_m = -c.offset_m;
       c.direction = -c.direction;
@@ -251,48 +139,17 @@ struct FlyRun::Impl {
     return c;
   }
 
-  void drainLogic() {
-    for (const auto& e : logic.events()) {
-      ++result.events;
-      if (e.kind == estimation::EventKind::Switch) ++result.switches;
-      char head[64];
-      std::snprintf(head, sizeof head, "%.3f,", static_cast<double>(e.stamp_us) * 1e-6);
-      result.event_log.push_back(std::string(head) + estimation::toString(e.kind) + "," + e.stream +
-                                 "," + estimation::toString(e.from) + "," +
-                                 estimation::toString(e.to) + ",\"" + e.reason + "\"");
-    }
-    logic.clearEvents();
-    for (const auto& r : logic.reinitRequests()) {
-      ++result.reinit_requests;
-      for (std::size_t i = 0; i < streams.size(); ++i) {
-        if (streams[i].spec().name == r.stream) streams[i].requestReinit(t);
-      }
-    }
-    logic.clearReinitRequests();
-  }
-
-  void control() {
-    const estimation::HeroState& hero = logic.update(t);
-    drainLogic();
-    if (hero.valid && hero.quality.p) {
-      const Eigen::Vector3d err = hero.p_world - missionPosition();
-      result.max_position_error_m = std::max(result.max_position_error_m, err.norm());
-    }
-
+  controllers::ControlSetpoint setpoint(const estimation::HeroState& hero) override {
     controllers::ControlSetpoint sp;
     if (segment < 0) {
       // Before take-off the streams initialise on the floor; the motors stay off until HeRO has
       // an estimate (or the wait runs out and the first segment starts anyway).
-      if (hero.valid || t >= kInitWaitUs) enterSegment(0, hero);
+      if (hero.valid || now() >= kInitWaitUs) enterSegment(0, hero);
     }
     if (segment >= 0 && segment < static_cast<int>(m.segments.size())) {
       sp = segmentSetpoint(hero);
     }
-    // A landing-gear switch when the vehicle has one; else touchdowns come from the IMU.
-    const controllers::ContactHint contact{m.contact_sensor, state.on_floor};
-    const controllers::ControlOutput out = controller.update(hero, sp, t, contact);
-    wrench.thrust_n = out.thrust_n;
-    wrench.torque_body_nm = out.torque_body_nm;
+    return sp;
   }
 
   void enterSegment(int index, const estimation::HeroState& hero) {
@@ -303,7 +160,7 @@ struct FlyRun::Impl {
       return;
     }
     const Segment& s = m.segments[static_cast<std::size_t>(segment)];
-    seg_start_us = t;
+    seg_start_us = now();
     stats = {};
     speed_sum = 0.0;
     speed_n = 0;
@@ -352,7 +209,7 @@ struct FlyRun::Impl {
     r.label = s.label;
     r.type = s.type;
     r.start_s = static_cast<double>(seg_start_us) * 1e-6;
-    r.end_s = static_cast<double>(t) * 1e-6;
+    r.end_s = static_cast<double>(now()) * 1e-6;
     r.completed = seg_completed;
     r.tracked = trackedQuantity(s.type);
     r.rms_error = r.tracked.empty() ? std::numeric_limits<double>::quiet_NaN() : stats.rms();
@@ -385,7 +242,8 @@ struct FlyRun::Impl {
   // The setpoint of the current segment, its goal test and its tracking error.
   controllers::ControlSetpoint segmentSetpoint(const estimation::HeroState& hero) {
     const Segment& s = m.segments[static_cast<std::size_t>(segment)];
-    const double dt_s = static_cast<double>(control_period_us) * 1e-6;
+    const TimeUs t = now();
+    const double dt_s = static_cast<double>(loop.controlPeriodUs()) * 1e-6;
     const double elapsed_s = static_cast<double>(t - seg_start_us) * 1e-6;
     const bool settled = t - seg_start_us >= kSettleUs;
     controllers::ControlSetpoint sp;
@@ -399,7 +257,7 @@ struct FlyRun::Impl {
         sp.position_m = ref_p;
         sp.height_m = s.height_m;
         sp.climb_rate_m_s = s.climb_rate_m_s;
-        goal = controller.status().takeoff_complete;
+        goal = controllerStatus().takeoff_complete;
         error = (p_true - ref_p).head<2>().norm();
         break;
       case SegmentType::Hover:
@@ -438,11 +296,11 @@ struct FlyRun::Impl {
       }
       case SegmentType::AttitudeLand:
         sp.mode = controllers::ControlMode::AttitudeLand;
-        goal = controller.status().landed;
+        goal = controllerStatus().landed;
         break;
       case SegmentType::OpenLoopLand:
         sp.mode = controllers::ControlMode::OpenLoopLand;
-        goal = controller.status().landed;
+        goal = controllerStatus().landed;
         break;
       case SegmentType::Wait:
         sp.mode = controllers::ControlMode::Idle;
@@ -519,17 +377,17 @@ struct FlyRun::Impl {
         const double f = len > 1e-9 ? std::min(1.0, s / len) : 1.0;
         ref_p = path[i - 1] + f * leg;
         if (f < 1.0 && len > 1e-9)
-          ref_v = leg / len * (ds / (static_cast<double>(control_period_us) * 1e-6));
+          ref_v = leg / len * (ds / (static_cast<double>(loop.controlPeriodUs()) * 1e-6));
         return;
       }
       s -= len;
     }
   }
 
-  void record() {
-    const estimation::HeroState& hero = logic.state();
+  void record() override {
+    const estimation::HeroState& hero = loop.estimate();
     StateRow row;
-    row.t_s = static_cast<double>(t) * 1e-6;
+    row.t_s = static_cast<double>(now()) * 1e-6;
     row.segment = segment;
     if (segment >= 0 && segment < static_cast<int>(m.segments.size())) {
       const SegmentType type = m.segments[static_cast<std::size_t>(segment)].type;
@@ -549,11 +407,11 @@ struct FlyRun::Impl {
     row.height_est_m = hero.height_m;
     row.quality = hero.quality;
     row.selected = hero.selected;
-    row.dust_density = dust_here;
-    row.on_floor = state.on_floor;
-    row.control_mode = controllers::toString(controller.status().active);
-    row.input_fault = controllers::toString(controller.status().input_fault);
-    if (lidar) {
+    row.dust_density = loop.dustHere();
+    row.on_floor = loop.truth().on_floor;
+    row.control_mode = controllers::toString(controllerStatus().active);
+    row.input_fault = controllers::toString(controllerStatus().input_fault);
+    if (loop.lidar() != nullptr) {
       row.local_status = local_status ? local_status : "";
       row.offset_est_m = corridor.offset_m;
       row.free_ahead_est_m = corridor.free_ahead_m;
@@ -564,26 +422,8 @@ struct FlyRun::Impl {
 
   FlyMission m;
   const sim::MineWorld& world;
-  sim::Quadrotor quad;
-  sim::QuadrotorState state;
-  sim::Environment env;
-  sim::ImuModel imu;
-  estimation::ResiliencyLogic logic;
-  controllers::FlightController controller;
-  std::vector<sim::EmulatedStream> streams;
-  std::vector<int> logic_index;
-  std::vector<estimation::OdometrySample> samples;
-  sim::BodyWrench wrench;
-  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
-
-  TimeUs t = 0;
-  TimeUs control_period_us = 5000, imu_period_us = 5000, row_period_us = 20000, max_us = 0;
-  TimeUs next_control_us = 0, next_imu_us = 0, next_row_us = 0;
-  double dust_here = 0.0;
+  SimLoop loop;
   bool done = false;
-  Eigen::Vector3d imu_force_sum = Eigen::Vector3d::Zero(), imu_rate_sum = Eigen::Vector3d::Zero();
-  int imu_steps = 0;
 
   int segment = -1;  // -1: waiting on the floor for the estimate
   TimeUs seg_start_us = 0;
@@ -596,11 +436,7 @@ struct FlyRun::Impl {
   double speed_sum = 0.0;
   long speed_n = 0;
 
-  // Local segments: the LiDAR (missions with wall_follow only), its corridor.
-  std::unique_ptr<sim::LidarModel> lidar;
-  TimeUs lidar_period_us = 100'000, next_scan_us = 0;
-  sim::LidarScan scan;
-  pcl::PointCloud<sim::LidarPoint> cloud;
+  // Local segments: the corridor from the LiDAR (missions with wall_follow only).
   planners::CorridorEstimator corridor_estimator;
   planners::CorridorEstimate corridor;
   planners::WallFollower follower;
@@ -616,8 +452,8 @@ FlyRun::FlyRun(const FlyMission& mission, const sim::MineWorld& world)
 FlyRun::~FlyRun() = default;
 
 void FlyRun::advance(TimeUs dt_us) {
-  const TimeUs end = impl_->t + dt_us;
-  while (!impl_->done && impl_->t + kStepUs <= end) impl_->step();
+  const TimeUs end = impl_->now() + dt_us;
+  while (!impl_->done && impl_->now() + SimLoop::kStepUs <= end) impl_->step();
 }
 
 void FlyRun::runToEnd(const std::function<void(double)>& progress) {
@@ -625,10 +461,11 @@ void FlyRun::runToEnd(const std::function<void(double)>& progress) {
   while (!impl_->done) {
     impl_->step();
     if (progress) {
-      const int percent = static_cast<int>(100 * impl_->t / std::max<TimeUs>(1, impl_->max_us));
-      if (percent != last_percent && impl_->t % 1'000'000 == 0) {
+      const TimeUs t = impl_->now(), max_us = impl_->loop.maxUs();
+      const int percent = static_cast<int>(100 * t / std::max<TimeUs>(1, max_us));
+      if (percent != last_percent && t % 1'000'000 == 0) {
         last_percent = percent;
-        progress(static_cast<double>(impl_->t) / static_cast<double>(impl_->max_us));
+        progress(static_cast<double>(t) / static_cast<double>(max_us));
       }
     }
   }
@@ -639,13 +476,13 @@ bool FlyRun::finished() const {
   return impl_->done;
 }
 TimeUs FlyRun::now() const {
-  return impl_->t;
+  return impl_->now();
 }
 const sim::QuadrotorState& FlyRun::truth() const {
-  return impl_->state;
+  return impl_->loop.truth();
 }
 const estimation::HeroState& FlyRun::estimate() const {
-  return impl_->logic.state();
+  return impl_->loop.estimate();
 }
 
 FlyResult FlyRun::result() const {
@@ -653,9 +490,15 @@ FlyResult FlyRun::result() const {
   if (impl_->segment >= 0 && impl_->segment < static_cast<int>(impl_->m.segments.size())) {
     r.segments.push_back(impl_->currentSegment());  // the running one, as it stands
   }
-  r.sim_time_s = static_cast<double>(impl_->t) * 1e-6;
-  r.landed = impl_->state.landed && !impl_->controller.status().motors_armed;
-  r.last_touchdown = impl_->state.last_touchdown;
+  r.sim_time_s = static_cast<double>(impl_->now()) * 1e-6;
+  const SimLoop& loop = impl_->loop;
+  r.landed = loop.truth().landed && !loop.controllerStatus().motors_armed;
+  r.last_touchdown = loop.truth().last_touchdown;
+  r.max_position_error_m = loop.maxPositionErrorM();
+  r.switches = loop.switches();
+  r.reinit_requests = loop.reinitRequests();
+  r.events = loop.events();
+  r.event_log = loop.eventLog();
   return r;
 }
 

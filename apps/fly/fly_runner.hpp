@@ -5,12 +5,10 @@
 // mission's setpoint segments. One process, one simulation clock, seeded randomness: the same
 // mission and seed give the same run, as fast as the CPU allows.
 //
-// Per 1 ms step (the vehicle's integration period): environment, emulated streams (each at its own
-// rate and latency), the IMU at its rate; every controller period the resiliency logic is updated,
-// its re-init requests go to the streams, the segment logic picks a setpoint and the controller's
-// thrust and torques are held until the next period. Missions with wall_follow segments also scan
-// the simulated LiDAR at its rate (10 Hz) from the true pose, under the environment's dust, and
-// estimate the corridor from each scan with the estimate's attitude.
+// The vehicle, its sensors and HeRO run in SimLoop (apps/fly/sim_loop.hpp); FlyRun is its client:
+// the segment logic picks each controller period's setpoint. Missions with wall_follow segments
+// also scan the simulated LiDAR at its rate (10 Hz) and estimate the corridor from each scan with
+// the estimate's attitude.
 #include <Eigen/Core>
 
 #include <cstdint>

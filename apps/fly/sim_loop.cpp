@@ -1,0 +1,302 @@
+#include "apps/fly/sim_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "controllers/flight_controller.hpp"
+#include "estimation/resiliency_logic.hpp"
+#include "sim/environment/environment.hpp"
+#include "sim/odometry/emulated_stream.hpp"
+#include "sim/sensors/imu_model.hpp"
+#include "sim/sensors/lidar_cloud.hpp"
+
+namespace hero::fly {
+namespace {
+
+double yawOf(const Eigen::Quaterniond& q) {
+  const Eigen::Matrix3d R = q.toRotationMatrix();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+controllers::ControllerParams controllerParamsOf(const FlyMission& m) {
+  controllers::ControllerParams p = m.controller;
+  p.vehicle = vehicleModelOf(m.vehicle);
+  p.nominal_dt_s = 1.0 / m.controller_rate_hz;
+  return p;
+}
+
+TimeUs periodUs(double rate_hz) {
+  return static_cast<TimeUs>(std::llround(1e6 / rate_hz));
+}
+
+}  // namespace
+
+controllers::VehicleModel vehicleModelOf(const sim::QuadrotorParams& p) {
+  controllers::VehicleModel v;
+  v.mass_kg = p.mass_kg;
+  v.inertia_kg_m2 = p.inertia_kg_m2;
+  v.gravity_m_s2 = p.gravity_m_s2;
+  v.max_total_thrust_n =
+      4.0 * p.thrust_coeff_n_s2 * p.motor_speed_max_rad_s * p.motor_speed_max_rad_s;
+  v.motor_time_constant_s = p.motor_time_constant_s;
+  v.drag_n_s_m = p.drag_n_s_m;
+  // Half of what the rotors give around hover, so a torque request never eats the collective.
+  const double weight = p.mass_kg * p.gravity_m_s2;
+  const double lever_m = p.arm_length_m / std::sqrt(2.0);
+  v.max_torque_nm = {0.5 * lever_m * weight, 0.5 * lever_m * weight,
+                     0.5 * p.torque_coeff_n_m_s2 / p.thrust_coeff_n_s2 * weight};
+  return v;
+}
+
+struct SimLoop::Impl {
+  Impl(const FlyMission& mission, const sim::MineWorld& w, bool with_lidar)
+      : m(mission),
+        world(w),
+        quad(m.vehicle,
+             sim::VehicleWorld{[&w](double x, double y) { return w.floorHeightAt(x, y); },
+                               [&w](const Eigen::Vector3d& p) { return w.isFree(p); }}),
+        env(m.environment),
+        imu(m.imu, m.seed * 7919 + 1),
+        logic(m.resiliency),
+        controller(controllerParamsOf(m)) {
+    state = quad.restingAt(m.start_x_m, m.start_y_m, m.start_yaw_rad, 0);
+    if (!world.isFree(state.p_world)) {
+      throw MissionError(m.source + ": the start (" + std::to_string(m.start_x_m) + ", " +
+                         std::to_string(m.start_y_m) + ") is not in free space of " +
+                         world.description().name);
+    }
+    p0 = state.p_world;
+    R0 = Eigen::AngleAxisd(m.start_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    for (std::size_t i = 0; i < m.emulated_streams.size(); ++i) {
+      streams.emplace_back(m.emulated_streams[i], m.seed * 1'000'003 + 17 * (i + 1));
+      const int index = logic.streamIndex(m.emulated_streams[i].name);
+      if (index < 0)
+        throw MissionError("stream '" + m.emulated_streams[i].name + "' not configured");
+      logic_index.push_back(index);
+    }
+    samples.reserve(64);
+    control_period_us = periodUs(m.controller_rate_hz);
+    imu_period_us = periodUs(m.imu.rate_hz);
+    row_period_us = periodUs(m.csv_rate_hz);
+    if (with_lidar) {
+      lidar = std::make_unique<sim::LidarModel>(world, sim::LidarParams{}, m.seed * 104'729 + 3);
+      lidar_period_us = periodUs(lidar->params().rate_hz);
+    }
+    max_us = static_cast<TimeUs>(m.max_duration_s * 1e6);
+  }
+
+  double heightAboveFloor() const {
+    return state.p_world.z() - world.floorHeightAt(state.p_world.x(), state.p_world.y());
+  }
+  Eigen::Vector3d missionPosition() const { return R0.transpose() * (state.p_world - p0); }
+
+  void step(SimClient& client) {
+    if (crashed) return;
+    t += kStepUs;
+    state = quad.step(state, wrench, kStepUs);
+    if (state.crash) {
+      crashed = true;
+      return;
+    }
+    const double thrust_over_weight =
+        quad.totalThrust(state.motor_speed_rad_s) / (m.vehicle.mass_kg * m.vehicle.gravity_m_s2);
+    const double height = heightAboveFloor();
+    env.step(t, state.p_world, std::max(0.0, height), thrust_over_weight);
+    const sim::EnvironmentConditions here = env.at(state.p_world);
+    dust_here = here.dust_density;
+    if (lidar && t >= next_scan_us) {
+      next_scan_us += lidar_period_us;
+      if (env.delivers(sim::SensorId::Lidar, t)) {
+        Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
+        T_world_body.linear() = state.q_world_body.normalized().toRotationMatrix();
+        T_world_body.translation() = state.p_world;
+        lidar->scan(T_world_body, t, here, scan);
+        sim::toPointCloud(scan, cloud);
+        client.onScan(cloud);
+      }
+    }
+
+    sim::EmulatedTruth truth;
+    truth.stamp_us = t;
+    truth.p_world = state.p_world;
+    truth.v_world = state.v_world;
+    truth.q_world_body = state.q_world_body;
+    truth.omega_body = state.omega_body;
+    truth.height_above_floor_m = std::max(0.0, height);
+    truth.landed = state.landed;
+    for (std::size_t i = 0; i < streams.size(); ++i) {
+      samples.clear();
+      streams[i].step(truth, here, env, samples);
+      for (const auto& s : samples) logic.addOdometry(logic_index[i], s);
+    }
+    // The IMU reports the mean of its period (as a real one filters and decimates internally),
+    // so a touchdown's short deceleration spike is seen whatever its phase.
+    imu_force_sum += quad.specificForceBody(state);
+    imu_rate_sum += state.omega_body;
+    ++imu_steps;
+    if (t >= next_imu_us) {
+      next_imu_us += imu_period_us;
+      const Eigen::Vector3d force = imu_force_sum / imu_steps;
+      const Eigen::Vector3d rate = imu_rate_sum / imu_steps;
+      imu_force_sum.setZero();
+      imu_rate_sum.setZero();
+      imu_steps = 0;
+      if (env.delivers(sim::SensorId::Imu, t)) logic.addImu(imu.measure(t, force, rate));
+    }
+    if (t >= next_control_us) {
+      next_control_us += control_period_us;
+      control(client);
+    }
+    if (t >= next_row_us) {
+      next_row_us += row_period_us;
+      client.record();
+    }
+  }
+
+  void drainLogic() {
+    for (const auto& e : logic.events()) {
+      ++events;
+      if (e.kind == estimation::EventKind::Switch) ++switches;
+      char head[64];
+      std::snprintf(head, sizeof head, "%.3f,", static_cast<double>(e.stamp_us) * 1e-6);
+      event_log.push_back(std::string(head) + estimation::toString(e.kind) + "," + e.stream + "," +
+                          estimation::toString(e.from) + "," + estimation::toString(e.to) + ",\"" +
+                          e.reason + "\"");
+    }
+    logic.clearEvents();
+    for (const auto& r : logic.reinitRequests()) {
+      ++reinit_requests;
+      for (auto& stream : streams) {
+        if (stream.spec().name == r.stream) stream.requestReinit(t);
+      }
+    }
+    logic.clearReinitRequests();
+  }
+
+  void control(SimClient& client) {
+    const estimation::HeroState& hero = logic.update(t);
+    drainLogic();
+    if (hero.valid && hero.quality.p) {
+      const Eigen::Vector3d err = hero.p_world - missionPosition();
+      max_position_error_m = std::max(max_position_error_m, err.norm());
+    }
+    const controllers::ControlSetpoint sp = client.setpoint(hero);
+    // A landing-gear switch when the vehicle has one; else touchdowns come from the IMU.
+    const controllers::ContactHint contact{m.contact_sensor, state.on_floor};
+    const controllers::ControlOutput out = controller.update(hero, sp, t, contact);
+    wrench.thrust_n = out.thrust_n;
+    wrench.torque_body_nm = out.torque_body_nm;
+  }
+
+  FlyMission m;
+  const sim::MineWorld& world;
+  sim::Quadrotor quad;
+  sim::QuadrotorState state;
+  sim::Environment env;
+  sim::ImuModel imu;
+  estimation::ResiliencyLogic logic;
+  controllers::FlightController controller;
+  std::vector<sim::EmulatedStream> streams;
+  std::vector<int> logic_index;
+  std::vector<estimation::OdometrySample> samples;
+  sim::BodyWrench wrench;
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R0 = Eigen::Matrix3d::Identity();
+
+  TimeUs t = 0;
+  TimeUs control_period_us = 5000, imu_period_us = 5000, row_period_us = 20000, max_us = 0;
+  TimeUs next_control_us = 0, next_imu_us = 0, next_row_us = 0;
+  double dust_here = 0.0;
+  bool crashed = false;
+  Eigen::Vector3d imu_force_sum = Eigen::Vector3d::Zero(), imu_rate_sum = Eigen::Vector3d::Zero();
+  int imu_steps = 0;
+
+  std::unique_ptr<sim::LidarModel> lidar;
+  TimeUs lidar_period_us = 100'000, next_scan_us = 0;
+  sim::LidarScan scan;
+  pcl::PointCloud<sim::LidarPoint> cloud;
+
+  double max_position_error_m = 0.0;
+  std::vector<std::string> event_log;
+  int switches = 0, reinit_requests = 0, events = 0;
+};
+
+SimLoop::SimLoop(const FlyMission& mission, const sim::MineWorld& world, bool with_lidar)
+    : impl_(std::make_unique<Impl>(mission, world, with_lidar)) {}
+SimLoop::~SimLoop() = default;
+
+void SimLoop::step(SimClient& client) {
+  impl_->step(client);
+}
+TimeUs SimLoop::now() const {
+  return impl_->t;
+}
+bool SimLoop::crashed() const {
+  return impl_->crashed;
+}
+bool SimLoop::timeUp() const {
+  return impl_->t >= impl_->max_us;
+}
+TimeUs SimLoop::maxUs() const {
+  return impl_->max_us;
+}
+TimeUs SimLoop::controlPeriodUs() const {
+  return impl_->control_period_us;
+}
+const sim::MineWorld& SimLoop::world() const {
+  return impl_->world;
+}
+const sim::QuadrotorState& SimLoop::truth() const {
+  return impl_->state;
+}
+const estimation::HeroState& SimLoop::estimate() const {
+  return impl_->logic.state();
+}
+estimation::ResiliencyLogic& SimLoop::logic() {
+  return impl_->logic;
+}
+controllers::ControllerStatus SimLoop::controllerStatus() const {
+  return impl_->controller.status();
+}
+const sim::LidarModel* SimLoop::lidar() const {
+  return impl_->lidar.get();
+}
+Eigen::Vector3d SimLoop::missionPosition() const {
+  return impl_->missionPosition();
+}
+Eigen::Vector3d SimLoop::missionVelocity() const {
+  return impl_->R0.transpose() * impl_->state.v_world;
+}
+double SimLoop::missionYaw() const {
+  return yawOf(impl_->state.q_world_body) - impl_->m.start_yaw_rad;
+}
+double SimLoop::heightAboveFloor() const {
+  return impl_->heightAboveFloor();
+}
+Eigen::Vector3d SimLoop::missionOrigin() const {
+  return impl_->p0;
+}
+Eigen::Matrix3d SimLoop::missionRotation() const {
+  return impl_->R0;
+}
+double SimLoop::dustHere() const {
+  return impl_->dust_here;
+}
+double SimLoop::maxPositionErrorM() const {
+  return impl_->max_position_error_m;
+}
+const std::vector<std::string>& SimLoop::eventLog() const {
+  return impl_->event_log;
+}
+int SimLoop::switches() const {
+  return impl_->switches;
+}
+int SimLoop::reinitRequests() const {
+  return impl_->reinit_requests;
+}
+int SimLoop::events() const {
+  return impl_->events;
+}
+
+}  // namespace hero::fly

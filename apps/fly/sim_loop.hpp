@@ -1,0 +1,109 @@
+#pragma once
+// The simulated vehicle with HeRO in the loop, one 1 ms step at a time: the shared core of
+// `hero fly` (scripted setpoints) and `hero explore` (the mission tree on the mobility services).
+// The mine, the quadrotor, the IMU, the scripted environment and the emulated odometry streams feed
+// the real resiliency logic; the flight controller closes its loops on the HeroState it outputs
+// (never on the truth). What to fly comes from a SimClient, asked every controller period.
+//
+// Per step: vehicle, environment, the LiDAR at its rate when enabled (from the true pose, under the
+// environment's dust), the emulated streams (each at its own rate and latency), the IMU at its
+// rate; every controller period the resiliency logic is updated, its events are logged and its
+// re-init requests go to the streams, the client picks the setpoint and the controller's thrust and
+// torques are held until the next period; rows are offered to the client at the mission's csv rate.
+#include <Eigen/Geometry>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/fly/fly_mission.hpp"
+#include "controllers/control_output.hpp"
+#include "controllers/control_setpoint.hpp"
+#include "estimation/hero_state.hpp"
+#include "sim/sensors/lidar_model.hpp"
+#include "sim/vehicle/quadrotor.hpp"
+#include "sim/world/mine_world.hpp"
+
+namespace pcl {
+template <typename PointT>
+class PointCloud;
+}
+namespace hero::estimation {
+struct LidarPoint;
+class ResiliencyLogic;
+}  // namespace hero::estimation
+
+namespace hero::fly {
+
+// What the simulation asks of the program that flies the vehicle.
+class SimClient {
+ public:
+  virtual ~SimClient() = default;
+  // Every controller period, after the resiliency logic's update: the setpoint to fly. `hero` is
+  // the logic's output at now; the controller's status is that of its previous update.
+  virtual controllers::ControlSetpoint setpoint(const estimation::HeroState& hero) = 0;
+  // Every LiDAR scan (sensor frame, NaN = no return, at the loop's now), when the loop scans.
+  virtual void onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_sensor) {
+    static_cast<void>(cloud_sensor);
+  }
+  // At the mission's csv rate, after the step's control.
+  virtual void record() {}
+};
+
+class SimLoop {
+ public:
+  static constexpr TimeUs kStepUs = 1000;  // the vehicle's integration period
+
+  // The world must outlive the loop. with_lidar: scan the simulated LiDAR at its rate. Throws
+  // MissionError when the start is not free space or a component refuses its configuration.
+  SimLoop(const FlyMission& mission, const sim::MineWorld& world, bool with_lidar);
+  ~SimLoop();
+  SimLoop(const SimLoop&) = delete;
+  SimLoop& operator=(const SimLoop&) = delete;
+
+  // One step; nothing after a crash.
+  void step(SimClient& client);
+
+  TimeUs now() const;
+  bool crashed() const;
+  // max_duration_s of the mission has been simulated.
+  bool timeUp() const;
+  TimeUs maxUs() const;
+  TimeUs controlPeriodUs() const;
+
+  const sim::MineWorld& world() const;
+  const sim::QuadrotorState& truth() const;
+  const estimation::HeroState& estimate() const;
+  estimation::ResiliencyLogic& logic();
+  controllers::ControllerStatus controllerStatus() const;
+  // The LiDAR (null without it) and the latest scan as a cloud (sensor frame).
+  const sim::LidarModel* lidar() const;
+
+  // The truth in the mission frame (the vehicle's body frame where it rested at the start).
+  Eigen::Vector3d missionPosition() const;
+  Eigen::Vector3d missionVelocity() const;
+  double missionYaw() const;
+  double heightAboveFloor() const;
+  // The mission frame's pose in the world.
+  Eigen::Vector3d missionOrigin() const;
+  Eigen::Matrix3d missionRotation() const;
+  double dustHere() const;
+
+  // Largest distance between the estimate and the truth (mission frame) while HeRO called the
+  // position Good.
+  double maxPositionErrorM() const;
+  // Every resiliency event so far: "t_s,kind,stream,from,to,\"reason\"" (events.csv rows).
+  const std::vector<std::string>& eventLog() const;
+  int switches() const;
+  int reinitRequests() const;
+  int events() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The controller's model of the simulated vehicle (mass, inertia, thrust and torque limits).
+controllers::VehicleModel vehicleModelOf(const sim::QuadrotorParams& p);
+
+}  // namespace hero::fly
