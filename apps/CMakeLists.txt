@@ -21,13 +21,27 @@ target_link_libraries(hero_fly
          hero_sim_odometry hero_sim_sensors hero_planners_local hero_planners_landing
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
+# hero_explore: the lockstep run of `hero explore` (the mission tree on the real mobility services
+# in the simulated mine).
+add_library(hero_explore
+  explore/explore_mission.cpp
+  explore/explore_runner.cpp
+  explore/explore_report.cpp
+)
+hero_target_defaults(hero_explore)
+target_link_libraries(hero_explore
+  PUBLIC hero_fly hero_planners_services
+  PRIVATE hero_bt_xml hero_bt_observers hero_bt_domain hero_mobility_services yaml-cpp
+          nlohmann_json::nlohmann_json)
+
 add_executable(hero
   hero/main.cpp
   hero/arguments.cpp
   hero/replay_command.cpp
   hero/export_map_command.cpp
   hero/fly_command.cpp
+  hero/explore_command.cpp
 )
 hero_target_defaults(hero)
-target_link_libraries(hero PRIVATE hero_replay hero_fly hero_sim_ground_truth)
+target_link_libraries(hero PRIVATE hero_replay hero_fly hero_explore hero_sim_ground_truth)
 add_subdirectory(hero_tree)

@@ -474,11 +474,20 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
       m.state.stamp_us = f.stamp_us;
     } else if (!q.p && m.state.valid) {
       // Dead reckoning (flagged Bad); the transform manager follows it so that a stream selected
-      // again continues from here rather than from where the output last was.
+      // again continues from here rather than from where the output last was. With a velocity
+      // source the position integrates its measured velocity (an error that grows linearly, and
+      // none while the vehicle stands still); without one, the filter's IMU-only position.
+      const TimeUs stamp_us = std::max(m.state.stamp_us, f.stamp_us);
       m.state.q_world_body = f.q_world_body;
-      m.state.p_world = f.p_world;
-      m.state.stamp_us = std::max(m.state.stamp_us, f.stamp_us);
-      m.tm.follow(StampedPose{f.stamp_us, f.p_world, f.q_world_body}, f.v_world);
+      Eigen::Vector3d v_world = f.v_world;
+      if (velocity_src >= 0) {
+        v_world = f.q_world_body * m.state.v_body;
+        m.state.p_world += v_world * toSeconds(stamp_us - m.state.stamp_us);
+      } else {
+        m.state.p_world = f.p_world;
+      }
+      m.state.stamp_us = stamp_us;
+      m.tm.follow(StampedPose{stamp_us, m.state.p_world, f.q_world_body}, v_world);
     }
   }
 

@@ -130,15 +130,15 @@ Segment parseSegment(Reader& r, std::size_t index) {
   return s;
 }
 
-std::string readFile(const std::string& path) {
+}  // namespace
+
+std::string readMissionFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw MissionError(path + ": cannot open the mission file");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
 }
-
-}  // namespace
 
 const char* toString(SegmentType type) {
   for (const TypeName& t : kTypes) {
@@ -153,18 +153,20 @@ bool isTimed(SegmentType type) {
          type == SegmentType::LocalHover;
 }
 
-FlyMission parseFlyMission(const std::string& yaml_text, const std::string& file) {
+FlyMission parseSimMission(const std::string& yaml_text, const std::string& file,
+                           const std::vector<std::string>& caller_keys, bool with_setpoints) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw MissionError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
   }
-  if (!root.IsMap()) throw MissionError(file + ":1: expected a map (a hero fly mission)");
+  if (!root.IsMap()) throw MissionError(file + ":1: expected a map (a mission)");
 
   // Keys the estimation and simulator loaders own.
-  const std::vector<std::string> theirs = {"resiliency", "stream_defaults", "streams",
-                                           "emulated_streams", "environment"};
+  std::vector<std::string> theirs = {"resiliency", "stream_defaults", "streams", "emulated_streams",
+                                     "environment"};
+  theirs.insert(theirs.end(), caller_keys.begin(), caller_keys.end());
   FlyMission m;
   m.source = file;
   Reader r(root, file, "");
@@ -189,8 +191,11 @@ FlyMission parseFlyMission(const std::string& yaml_text, const std::string& file
   r.number("controller_rate_hz", m.controller_rate_hz, 50.0, 1000.0);
   r.number("csv_rate_hz", m.csv_rate_hz, 1.0, 1000.0);
   r.boolean("contact_sensor", m.contact_sensor);
-  r.list("setpoints", [&](Reader& s, std::size_t i) { m.segments.push_back(parseSegment(s, i)); });
-  if (m.segments.empty()) r.fail(root, "missing required key 'setpoints' (a non-empty list)");
+  if (with_setpoints) {
+    r.list("setpoints",
+           [&](Reader& s, std::size_t i) { m.segments.push_back(parseSegment(s, i)); });
+    if (m.segments.empty()) r.fail(root, "missing required key 'setpoints' (a non-empty list)");
+  }
   r.finish(theirs);
 
   try {
@@ -227,8 +232,12 @@ FlyMission parseFlyMission(const std::string& yaml_text, const std::string& file
   return m;
 }
 
+FlyMission parseFlyMission(const std::string& yaml_text, const std::string& file) {
+  return parseSimMission(yaml_text, file, {}, true);
+}
+
 FlyMission loadFlyMission(const std::string& path) {
-  return parseFlyMission(readFile(path), path);
+  return parseFlyMission(readMissionFile(path), path);
 }
 
 }  // namespace hero::fly

@@ -106,4 +106,14 @@ struct FlyMission {
 FlyMission parseFlyMission(const std::string& yaml_text, const std::string& file);
 FlyMission loadFlyMission(const std::string& path);
 
+// The simulation set-up every simulated run shares (world, start, seed, durations and rates,
+// vehicle, estimation stack, environment), for programs that fly it their own way (hero explore):
+// the keys of a hero fly mission, without `setpoints` unless with_setpoints. `caller_keys` are
+// top-level keys the caller reads itself from the same text (accepted here, not read); any other
+// unknown key is an error.
+FlyMission parseSimMission(const std::string& yaml_text, const std::string& file,
+                           const std::vector<std::string>& caller_keys, bool with_setpoints);
+// The text of a mission file; MissionError when it cannot be read.
+std::string readMissionFile(const std::string& path);
+
 }  // namespace hero::fly

@@ -1,32 +1,12 @@
 #include "apps/fly/fly_report.hpp"
 
-#include <nlohmann/json.hpp>
+#include <cstdio>
 
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
+#include "apps/fly/report_io.hpp"
 
 namespace hero::fly {
-namespace {
 
 using nlohmann::json;
-
-json number(double v) {
-  return std::isfinite(v) ? json(v) : json(nullptr);
-}
-
-json vec(const Eigen::Vector3d& v) {
-  return json::array({v.x(), v.y(), v.z()});
-}
-
-std::ofstream open(const std::filesystem::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-  return out;
-}
-
-}  // namespace
 
 std::string summaryJson(const FlyMission& mission, const FlyResult& r) {
   json j;
@@ -36,14 +16,7 @@ std::string summaryJson(const FlyMission& mission, const FlyResult& r) {
   j["seed"] = mission.seed;
   j["sim_time_s"] = r.sim_time_s;
   j["crashed"] = r.crashed;
-  if (r.crash) {
-    j["crash"] = {{"t_s", static_cast<double>(r.crash->stamp_us) * 1e-6},
-                  {"p_world", vec(r.crash->p_world)},
-                  {"contact_world", vec(r.crash->contact_world)},
-                  {"speed_m_s", r.crash->v_world.norm()}};
-  } else {
-    j["crash"] = nullptr;
-  }
+  j["crash"] = crashJson(r.crash);
   j["landed"] = r.landed;
   j["touchdown_vertical_speed_m_s"] =
       r.last_touchdown ? json(r.last_touchdown->vertical_speed_m_s) : json(nullptr);
@@ -61,8 +34,8 @@ std::string summaryJson(const FlyMission& mission, const FlyResult& r) {
          {"end_s", s.end_s},
          {"completed", s.completed},
          {"tracked", s.tracked.empty() ? json(nullptr) : json(s.tracked)},
-         {"rms_error", number(s.rms_error)},
-         {"max_error", number(s.max_error)},
+         {"rms_error", jsonNumber(s.rms_error)},
+         {"max_error", jsonNumber(s.max_error)},
          {"mean_speed_m_s", s.mean_speed_m_s},
          {"local_status", s.local_status.empty() ? json(nullptr) : json(s.local_status)}});
     all_completed = all_completed && s.completed;
@@ -77,9 +50,9 @@ std::string summaryJson(const FlyMission& mission, const FlyResult& r) {
 void writeFlyReport(const FlyMission& mission, const FlyResult& r, const std::string& out_dir) {
   const std::filesystem::path dir(out_dir);
   std::filesystem::create_directories(dir);
-  open(dir / "summary.json") << summaryJson(mission, r);
+  openForWriting(dir / "summary.json") << summaryJson(mission, r);
 
-  std::ofstream csv = open(dir / "state.csv");
+  std::ofstream csv = openForWriting(dir / "state.csv");
   csv << "t_s,segment,x_true,y_true,z_true,x_est,y_est,z_est,vx_true,vy_true,vz_true,vx_est,"
          "vy_est,vz_est,yaw_true,yaw_est,height_true,height_est,est_valid,q_p,q_gpz,q_vxy,q_vz,"
          "q_att,selected,dust,on_floor,x_ref,y_ref,z_ref,control_mode,input_fault,local_status,"
@@ -101,7 +74,7 @@ void writeFlyReport(const FlyMission& mission, const FlyResult& r, const std::st
         row.offset_true_m);
     csv << line;
   }
-  std::ofstream events = open(dir / "events.csv");
+  std::ofstream events = openForWriting(dir / "events.csv");
   events << "t_s,kind,stream,from,to,reason\n";
   for (const std::string& e : r.event_log) events << e << "\n";
 }

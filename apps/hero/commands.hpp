@@ -9,5 +9,6 @@ namespace hero::app {
 int replayCommand(const std::vector<std::string>& args);
 int exportMapCommand(const std::vector<std::string>& args);
 int flyCommand(const std::vector<std::string>& args);
+int exploreCommand(const std::vector<std::string>& args);
 
 }  // namespace hero::app

@@ -25,6 +25,12 @@ void usage(std::FILE* to) {
       "      hold, landings) in a simulated mine with emulated odometry and the resiliency logic\n"
       "      in the loop; write DIR/summary.json, DIR/state.csv and DIR/events.csv. Exit code 1\n"
       "      when the vehicle crashed.\n"
+      "  explore MISSION.yaml --out DIR [--seed N] [--quiet]\n"
+      "      Fly a mission tree (trees/mine_exploration.xml) in a simulated mine on the real\n"
+      "      mobility services: LiDAR mapping, frontier exploration, local behaviors, landings,\n"
+      "      re-initialisation and resume, with emulated odometry and the resiliency logic in\n"
+      "      the loop; write DIR/summary.json, state.csv, events.csv, map.bt and tree.btlog.\n"
+      "      Exit code 1 when the vehicle crashed.\n"
       "  export-map WORLD.yaml --out MAP.bt [--resolution M] [--wall-thickness M] [--quiet]\n"
       "      Write the ground-truth occupancy of a simulated mine (missions/worlds/*.yaml) as an\n"
       "      OctoMap .bt file: free space free, a shell of rock occupied (default 0.2 m voxels,\n"
@@ -47,6 +53,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "replay") return hero::app::replayCommand(rest);
     if (command == "fly") return hero::app::flyCommand(rest);
+    if (command == "explore") return hero::app::exploreCommand(rest);
     if (command == "export-map") return hero::app::exportMapCommand(rest);
     if (command == "help" || command == "--help" || command == "-h") {
       usage(stdout);

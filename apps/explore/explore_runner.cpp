@@ -1,0 +1,325 @@
+#include "apps/explore/explore_runner.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "apps/fly/sim_loop.hpp"
+#include "executive/bt/clock.hpp"
+#include "executive/bt/observers/btlog_writer.hpp"
+#include "executive/bt/script/enum_registry.hpp"
+#include "executive/bt/xml/default_registry.hpp"
+#include "executive/bt/xml/loader.hpp"
+#include "executive/domain/domain_nodes.hpp"
+#include "executive/domain/hero_blackboard_writer.hpp"
+#include "executive/domain/hero_entries.hpp"
+#include "executive/domain/hero_enums.hpp"
+#include "mobility_services/logic_reinit_requester.hpp"
+#include "mobility_services/service_requirements.hpp"
+#include "sim/sensors/lidar_cloud.hpp"
+
+namespace hero::explore {
+namespace {
+
+std::string csvHead(TimeUs t_us) {
+  char head[32];
+  std::snprintf(head, sizeof head, "%.3f,", static_cast<double>(t_us) * 1e-6);
+  return head;
+}
+
+// The tree's re-init requests, counted on their way to the resiliency logic.
+class CountingReinitRequester final : public mobility::ReinitRequester {
+ public:
+  explicit CountingReinitRequester(estimation::ResiliencyLogic& logic) : inner_(logic) {}
+  void setNow(TimeUs now_us) { inner_.setNow(now_us); }
+  int requestReinit(const mobility::ReinitSelection& selection) override {
+    ++calls_;
+    return inner_.requestReinit(selection);
+  }
+  int calls() const { return calls_; }
+
+ private:
+  mobility::LogicReinitRequester inner_;
+  int calls_ = 0;
+};
+
+// Every action of the tree that runs: its span, and a "bt" event when it starts and ends.
+// Instant actions (scripts, AlwaysSuccess) never run and are not recorded.
+class ActionRecorder final : public bt::TreeObserver {
+ public:
+  void onTransition(std::uint64_t, TimeUs now_us, const bt::TreeNode& node, bt::NodeStatus from,
+                    bt::NodeStatus to) override {
+    if (node.kind() != bt::NodeKind::Action) return;
+    const double t_s = static_cast<double>(now_us) * 1e-6;
+    if (to == bt::NodeStatus::Running && from != bt::NodeStatus::Running) {
+      open_.emplace_back(node.uid(), spans_.size());
+      spans_.push_back({node.id(), node.name(), t_s, t_s, bt::toString(to)});
+      events_.push_back(csvHead(now_us) + "bt," + node.name() + "," + bt::toString(from) + "," +
+                        bt::toString(to) + ",\"" + node.id() + " " + node.path() + "\"");
+    } else if (from == bt::NodeStatus::Running && to != bt::NodeStatus::Running) {
+      const auto it = std::find_if(open_.begin(), open_.end(),
+                                   [&](const auto& o) { return o.first == node.uid(); });
+      if (it == open_.end()) return;
+      ActionSpan& span = spans_[it->second];
+      span.end_s = t_s;
+      span.status = bt::toString(to);
+      open_.erase(it);
+      events_.push_back(csvHead(now_us) + "bt," + node.name() + "," + bt::toString(from) + "," +
+                        bt::toString(to) + ",\"" + node.id() + " " + node.path() + "\"");
+    }
+  }
+
+  // The action started last among those still running ("" when none).
+  std::string running() const {
+    return open_.empty() ? std::string() : spans_[open_.back().second].action;
+  }
+  std::vector<ActionSpan> spans(double now_s) const {
+    std::vector<ActionSpan> out = spans_;
+    for (const auto& o : open_) out[o.second].end_s = now_s;
+    return out;
+  }
+  const std::vector<std::string>& events() const { return events_; }
+
+ private:
+  std::vector<std::pair<std::uint16_t, std::size_t>> open_;  // uid, index in spans_
+  std::vector<ActionSpan> spans_;
+  std::vector<std::string> events_;
+};
+
+const bt::script::EnumRegistry& heroEnums() {
+  static const bt::script::EnumRegistry enums = [] {
+    bt::script::EnumRegistry e;
+    bt::domain::registerHeroEnums(e);
+    return e;
+  }();
+  return enums;
+}
+
+}  // namespace
+
+struct ExploreRun::Impl final : fly::SimClient {
+  Impl(const ExploreMission& mission, const sim::MineWorld& world, const std::filesystem::path& log)
+      : m(mission), loop(m.sim, world, true), stack(m.stack), reinit(loop.logic()) {
+    bt::NodeRegistry registry = bt::defaultRegistry();
+    bt::domain::registerDomainNodes(registry);
+    bt::domain::registerServiceNodes(registry,
+                                     {&stack.global(), &stack.local(), &stack.lander(), &reinit});
+    bt::LoadOptions options;
+    options.enums = &heroEnums();
+    bt::domain::declareHeroEntries(options);
+    tree = bt::loadTreeFromFile(m.tree_path, registry, clock, options);
+    writer = std::make_unique<bt::domain::HeroBlackboardWriter>(tree->rootBlackboard());
+    tree->addObserver(&recorder);
+    if (!log.empty()) {
+      btlog = std::make_unique<bt::BtlogWriter>(*tree, registry, log);
+      tree->addObserver(btlog.get());
+    }
+    tick_period_us = static_cast<TimeUs>(std::llround(1e6 / m.tick_rate_hz));
+    rows.reserve(
+        static_cast<std::size_t>(std::min(m.sim.max_duration_s * m.sim.csv_rate_hz, 200'000.0)) +
+        2);
+  }
+
+  ~Impl() override {
+    if (btlog) {
+      btlog->flush();
+      tree->removeObserver(btlog.get());
+    }
+    tree->removeObserver(&recorder);
+  }
+
+  void step() {
+    loop.step(*this);
+    const sim::QuadrotorState& s = loop.truth();
+    if (s.last_touchdown &&
+        (touchdowns.empty() || touchdowns.back().stamp_us != s.last_touchdown->stamp_us)) {
+      touchdowns.push_back(*s.last_touchdown);
+    }
+    if (loop.crashed() || loop.timeUp()) done = true;
+    if (tree_end_us && loop.now() - *tree_end_us >= static_cast<TimeUs>(m.end_hold_s * 1e6)) {
+      done = true;
+    }
+  }
+
+  // HeRO's pose of the LiDAR: the map is built where HeRO thinks the vehicle is.
+  void onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud) override {
+    const estimation::HeroState& hero = loop.estimate();
+    Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
+    if (hero.valid) {
+      T_world_body.linear() = hero.q_world_body.normalized().toRotationMatrix();
+      T_world_body.translation() = hero.p_world;
+    }
+    stack.onScan(cloud, T_world_body * m.stack.T_body_sensor, loop.now(),
+                 hero.valid && hero.quality.p);
+  }
+
+  controllers::ControlSetpoint setpoint(const estimation::HeroState& hero) override {
+    const TimeUs t = loop.now();
+    const Eigen::Vector3d p = loop.missionPosition();
+    if (have_last_p) {
+      path_length_m += (p - last_p).norm();
+    }
+    last_p = p;
+    have_last_p = true;
+    max_distance_m = std::max(max_distance_m, p.norm());
+    if (!tree_end_us && t >= next_tick_us) {
+      next_tick_us += tick_period_us;
+      tick(hero, t);
+    }
+    return stack.step(t, hero, loop.controllerStatus());
+  }
+
+  void tick(const estimation::HeroState& hero, TimeUs t) {
+    clock.set(t);
+    reinit.setNow(t);
+    writer->write(hero, t);
+    tree_status = tree->tickOnce();
+    ++ticks;
+    if (bt::isCompleted(tree_status)) tree_end_us = t;
+  }
+
+  void record() override {
+    const estimation::HeroState& hero = loop.estimate();
+    ExploreRow row;
+    row.t_s = static_cast<double>(loop.now()) * 1e-6;
+    row.p_true = loop.missionPosition();
+    row.p_est = hero.p_world;
+    row.est_valid = hero.valid;
+    row.quality = hero.quality;
+    row.selected = hero.selected;
+    row.best_service = mobility::toString(mobility::availableServices(hero.quality).best);
+    row.action = recorder.running();
+    row.dust_density = loop.dustHere();
+    row.on_floor = loop.truth().on_floor;
+    row.control_mode = controllers::toString(loop.controllerStatus().active);
+    rows.push_back(std::move(row));
+  }
+
+  ExploreMission m;
+  fly::SimLoop loop;
+  planners::MobilityStack stack;
+  CountingReinitRequester reinit;
+  bt::ManualClock clock;
+  std::unique_ptr<bt::Tree> tree;
+  std::unique_ptr<bt::domain::HeroBlackboardWriter> writer;
+  ActionRecorder recorder;
+  std::unique_ptr<bt::BtlogWriter> btlog;
+
+  TimeUs tick_period_us = 100'000, next_tick_us = 0;
+  bt::NodeStatus tree_status = bt::NodeStatus::Idle;
+  std::optional<TimeUs> tree_end_us;
+  std::uint64_t ticks = 0;
+  bool done = false;
+  std::vector<sim::Touchdown> touchdowns;
+  Eigen::Vector3d last_p = Eigen::Vector3d::Zero();
+  bool have_last_p = false;
+  double path_length_m = 0.0, max_distance_m = 0.0;
+  std::vector<ExploreRow> rows;
+};
+
+ExploreRun::ExploreRun(const ExploreMission& mission, const sim::MineWorld& world,
+                       const std::filesystem::path& btlog)
+    : impl_(std::make_unique<Impl>(mission, world, btlog)) {}
+ExploreRun::~ExploreRun() = default;
+
+void ExploreRun::advance(TimeUs dt_us) {
+  const TimeUs end = impl_->loop.now() + dt_us;
+  while (!impl_->done && impl_->loop.now() + fly::SimLoop::kStepUs <= end) impl_->step();
+}
+
+void ExploreRun::runToEnd(const std::function<void(const ExploreRun&)>& progress) {
+  while (!impl_->done) {
+    impl_->step();
+    if (progress && impl_->loop.now() % 1'000'000 == 0) progress(*this);
+  }
+  if (progress) progress(*this);
+}
+
+bool ExploreRun::finished() const {
+  return impl_->done;
+}
+TimeUs ExploreRun::now() const {
+  return impl_->loop.now();
+}
+const sim::QuadrotorState& ExploreRun::truth() const {
+  return impl_->loop.truth();
+}
+const estimation::HeroState& ExploreRun::estimate() const {
+  return impl_->loop.estimate();
+}
+const planners::MobilityStack& ExploreRun::stack() const {
+  return impl_->stack;
+}
+std::string ExploreRun::runningAction() const {
+  return impl_->recorder.running();
+}
+
+void ExploreRun::saveMap(const std::string& path) const {
+  impl_->stack.map().save(path);
+}
+
+ExploreResult ExploreRun::result() const {
+  const Impl& d = *impl_;
+  const fly::SimLoop& loop = d.loop;
+  ExploreResult r;
+  r.sim_time_s = static_cast<double>(loop.now()) * 1e-6;
+  r.crashed = loop.crashed();
+  r.crash = loop.truth().crash;
+  r.landed = loop.truth().landed && !loop.controllerStatus().motors_armed;
+  r.tree_status = bt::toString(d.tree_status);
+  if (d.tree_end_us) r.tree_end_s = static_cast<double>(*d.tree_end_us) * 1e-6;
+  r.ticks = d.ticks;
+  r.actions = d.recorder.spans(r.sim_time_s);
+  for (const ActionSpan& a : r.actions) {
+    r.action_seconds[a.action] += a.end_s - a.start_s;
+    if (a.action == "Takeoff") ++r.takeoffs;
+  }
+  r.touchdowns = d.touchdowns;
+  const bt::Entry* recoveries = d.tree->rootBlackboard().get("recoveries");
+  r.recoveries =
+      recoveries != nullptr && recoveries->has_value && recoveries->type == bt::ValueType::Int
+          ? static_cast<int>(recoveries->value.i)
+          : -1;
+  r.tree_reinit_requests = d.reinit.calls();
+
+  // The map against the truth: every known-free leaf's centre in the world, weighted by its voxels.
+  const maps::OccupancyMap& map = d.stack.map();
+  const maps::MapCounts counts = map.counts();
+  r.map_free_voxels = counts.free_voxels;
+  r.map_occupied_voxels = counts.occupied_voxels;
+  const double res = map.resolution();
+  r.map_free_m3 = static_cast<double>(counts.free_voxels) * res * res * res;
+  const octomap::OcTree& tree = map.tree();
+  double free_true = 0.0, free_all = 0.0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    if (tree.isNodeOccupied(*it)) continue;
+    const double voxels = std::pow(it.getSize() / res, 3.0);
+    const Eigen::Vector3d p_mission(it.getX(), it.getY(), it.getZ());
+    const Eigen::Vector3d p_world = loop.missionOrigin() + loop.missionRotation() * p_mission;
+    free_all += voxels;
+    if (loop.world().isFree(p_world)) free_true += voxels;
+  }
+  r.map_free_true_fraction = free_all > 0.0 ? free_true / free_all : 0.0;
+
+  r.path_length_m = d.path_length_m;
+  r.max_distance_from_start_m = d.max_distance_m;
+  r.max_position_error_m = loop.maxPositionErrorM();
+  r.switches = loop.switches();
+  r.reinit_requests = loop.reinitRequests();
+  r.stack = d.stack.stats();
+  r.event_log = loop.eventLog();
+  const std::vector<std::string>& bt_events = d.recorder.events();
+  r.event_log.insert(r.event_log.end(), bt_events.begin(), bt_events.end());
+  std::stable_sort(
+      r.event_log.begin(), r.event_log.end(), [](const std::string& a, const std::string& b) {
+        return std::stod(a.substr(0, a.find(','))) < std::stod(b.substr(0, b.find(',')));
+      });
+  for (const auto& sc : d.m.sim.resiliency.streams) r.stream_names.push_back(sc.name);
+  r.rows = d.rows;
+  return r;
+}
+
+}  // namespace hero::explore

@@ -1,0 +1,90 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "apps/explore/explore_mission.hpp"
+#include "apps/explore/explore_report.hpp"
+#include "apps/explore/explore_runner.hpp"
+#include "apps/hero/arguments.hpp"
+#include "apps/hero/commands.hpp"
+#include "mobility_services/service_requirements.hpp"
+
+namespace hero::app {
+
+int exploreCommand(const std::vector<std::string>& args) {
+  const Arguments parsed("explore", args, {"--out", "--seed"}, {"--quiet"});
+  if (!parsed.ok()) {
+    std::fprintf(stderr, "%s\n", parsed.error().c_str());
+    return 2;
+  }
+  const auto mission_path = parsed.positional();
+  const auto out = parsed.value("--out");
+  if (!mission_path || !out) {
+    std::fputs("usage: hero explore MISSION.yaml --out DIR [--seed N] [--quiet]\n", stderr);
+    return 2;
+  }
+  const bool quiet = parsed.has("--quiet");
+  explore::ExploreMission mission = explore::loadExploreMission(*mission_path);
+  if (const auto seed = parsed.value("--seed")) {
+    try {
+      mission.sim.seed = std::stoull(*seed);
+    } catch (const std::exception&) {
+      std::fprintf(stderr, "hero explore: --seed '%s' is not a whole number\n", seed->c_str());
+      return 2;
+    }
+  }
+  if (!quiet)
+    std::fprintf(stderr, "hero explore: loading world %s\n", mission.sim.world_path.c_str());
+  const sim::MineWorld world = sim::MineWorld::load(mission.sim.world_path);
+  const std::filesystem::path dir(*out);
+  std::filesystem::create_directories(dir);
+
+  // The only wall clock of a run: how long it took, for the user.
+  const auto wall_start = std::chrono::steady_clock::now();
+  explore::ExploreRun run(mission, world, dir / "tree.btlog");
+  run.runToEnd([&](const explore::ExploreRun& r) {
+    if (quiet) return;
+    const estimation::HeroState& hero = r.estimate();
+    const std::string action = r.runningAction();
+    std::fprintf(
+        stderr, "\rhero explore: %6.1f s  best %-12s  %-14s  map %7.1f m3 free   ",
+        static_cast<double>(r.now()) * 1e-6,
+        std::string(mobility::toString(mobility::availableServices(hero.quality).best)).c_str(),
+        action.empty() ? "-" : action.c_str(),
+        static_cast<double>(r.stack().map().counts().free_voxels) * 0.008);
+  });
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (!quiet) std::fputs("\n", stderr);
+  const explore::ExploreResult result = run.result();
+  explore::writeExploreReport(mission, result, *out);
+  run.saveMap((dir / "map.bt").string());
+
+  if (!quiet) {
+    std::printf("%s: %.1f s simulated in %.2f s (%.0fx real time), %llu ticks\n",
+                mission.sim.name.c_str(), result.sim_time_s, wall_s,
+                wall_s > 0 ? result.sim_time_s / wall_s : 0.0,
+                static_cast<unsigned long long>(result.ticks));
+    std::printf(
+        "tree %s%s, crashed: %s, landed: %s, take-offs %d, touchdowns %zu, recoveries %d\n",
+        result.tree_status.c_str(),
+        result.tree_end_s ? (" at " + std::to_string(*result.tree_end_s) + " s").c_str() : "",
+        result.crashed ? "YES" : "no", result.landed ? "yes" : "no", result.takeoffs,
+        result.touchdowns.size(), result.recoveries);
+    for (const auto& [action, seconds] : result.action_seconds) {
+      std::printf("  %-16s %7.1f s\n", action.c_str(), seconds);
+    }
+    std::printf(
+        "map: %.1f m3 free (%.1f%% of it truly free), flown %.1f m, farthest %.1f m from "
+        "the start, max position error %.3f m\n",
+        result.map_free_m3, 100.0 * result.map_free_true_fraction, result.path_length_m,
+        result.max_distance_from_start_m, result.max_position_error_m);
+    std::printf(
+        "switches %d, re-init requests %d (%d from the tree); wrote "
+        "%s/{summary.json,state.csv,events.csv,map.bt,tree.btlog}\n",
+        result.switches, result.reinit_requests, result.tree_reinit_requests, out->c_str());
+  }
+  return result.crashed ? 1 : 0;
+}
+
+}  // namespace hero::app
