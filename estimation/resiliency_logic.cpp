@@ -465,9 +465,11 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
     m.state.omega_body = f.omega_body;
     m.state.a_body = f.a_body;
     m.state.alpha_body = f.alpha_body;
-    if (q.p && m.cfg.imu_rate_output && f.stamp_us > m.state.stamp_us) {
+    if (q.p && m.cfg.imu_rate_output && f.stamp_us > m.state.stamp_us &&
+        m.filterFresh(f.stamp_us)) {
       // The trusted output, propagated with the IMU to its latest sample (the filter is fed the
-      // output itself, so it stays on it).
+      // output itself, so it stays on it; not before it has fused one again after a time without
+      // poses, when its own dead reckoning may be far from the re-anchored output).
       m.state.q_world_body = f.q_world_body;
       m.state.p_world = f.p_world;
       m.state.v_body = f.v_body;

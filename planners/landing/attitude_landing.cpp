@@ -1,5 +1,7 @@
 #include "planners/landing/attitude_landing.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -66,6 +68,10 @@ void validate(const AttitudeLandingParams& p) {
           p.max_brake_s);
   require(std::isfinite(p.timeout_s) && p.timeout_s > 0.0, "timeout_s", "finite and > 0",
           p.timeout_s);
+  require(std::isfinite(p.damping_per_s) && p.damping_per_s >= 0.0, "damping_per_s",
+          "finite and >= 0", p.damping_per_s);
+  require(std::isfinite(p.max_damping_accel_m_s2) && p.max_damping_accel_m_s2 >= 0.0,
+          "max_damping_accel_m_s2", "finite and >= 0", p.max_damping_accel_m_s2);
 }
 
 AttitudeLanding::AttitudeLanding(AttitudeLandingParams params) : params_(params) {
@@ -111,8 +117,21 @@ controllers::ControlSetpoint AttitudeLanding::step(
     // Zero velocity in the heading frame, zero yaw rate: the Velocity mode's stop.
     sp.mode = controllers::ControlMode::Velocity;
   } else {
-    // Level (zero horizontal acceleration), no yaw rate; the controller flies the descent.
+    // Level, no yaw rate; the controller flies the descent. With a Good velocity, its horizontal
+    // part is damped (the AttitudeLand mode's horizontal acceleration, heading frame).
     sp.mode = controllers::ControlMode::AttitudeLand;
+    if (std::isfinite(goodHorizontalSpeed(state)) && params_.damping_per_s > 0.0) {
+      const Eigen::Matrix3d R = state.q_world_body.normalized().toRotationMatrix();
+      const double yaw = std::atan2(R(1, 0), R(0, 0));
+      const Eigen::Vector3d v_world = R * state.v_body;
+      const Eigen::Vector2d v_heading =
+          Eigen::Rotation2Dd(-yaw) * Eigen::Vector2d(v_world.x(), v_world.y());
+      Eigen::Vector2d a = -params_.damping_per_s * v_heading;
+      if (a.norm() > params_.max_damping_accel_m_s2) {
+        a *= params_.max_damping_accel_m_s2 / a.norm();
+      }
+      sp.acceleration_m_s2.head<2>() = a;
+    }
   }
   return sp;
 }

@@ -4,8 +4,9 @@
 // level keeps whatever horizontal speed it started with, and the drone would touch down sliding),
 // then it hands the descent to the controller's AttitudeLand mode (level, accelerometer-closed
 // descent speed, touchdown detection, spin-down: docs/controllers.md), which it does not
-// duplicate. Landed comes from the controller's status; Failed when the attitude group itself goes
-// Bad (an open-loop landing is then needed) or no touchdown came within timeout_s.
+// duplicate; while the velocity stays Good it damps the horizontal drift of that descent. Landed
+// comes from the controller's status; Failed when the attitude group itself goes Bad (an open-loop
+// landing is then needed) or no touchdown came within timeout_s.
 //
 // Pure: time comes in as now_us, no clock, no allocation. Not thread-safe.
 #include "controllers/control_output.hpp"
@@ -19,7 +20,12 @@ namespace hero::planners {
 struct AttitudeLandingParams {
   double brake_speed_m_s = 0.15;  // braking is over below this horizontal speed (> 0)
   double max_brake_s = 3.0;       // and after this long at most (>= 0; 0: no braking)
-  double timeout_s = 60.0;        // no touchdown after this: Failed (> 0)
+  // During the descent, while the horizontal velocity stays Good, a horizontal acceleration of
+  // -damping_per_s * v (heading frame, at most max_damping_accel_m_s2) keeps a small attitude
+  // error from turning into a drift into the wall on a long descent (>= 0; 0: level only).
+  double damping_per_s = 2.0;
+  double max_damping_accel_m_s2 = 1.0;  // >= 0
+  double timeout_s = 60.0;              // no touchdown after this: Failed (> 0)
 };
 
 // Throws std::invalid_argument naming the field and the expected range.

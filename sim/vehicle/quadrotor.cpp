@@ -103,7 +103,11 @@ Quadrotor::Quadrotor(QuadrotorParams params, VehicleWorld world)
 std::optional<Eigen::Vector3d> Quadrotor::firstBlockedPoint(const Eigen::Vector3d& p_world) const {
   for (const Eigen::Vector3d& offset : sphere_points_) {
     const Eigen::Vector3d point = p_world + offset;
-    if (!world_.is_free(point)) return point;
+    if (world_.is_free(point)) continue;
+    // Rock below the floor under the point itself is floor, the contact model's: a rough floor
+    // rising under a rotor guard of a vehicle standing (or touching down) on its gear.
+    if (world_.floor_height_m && point.z() < world_.floor_height_m(point.x(), point.y())) continue;
+    return point;
   }
   return std::nullopt;
 }

@@ -10,3 +10,11 @@ hero_add_test(test_fly MODULE apps
   SOURCES test_fly_mission.cpp test_fly_flights.cpp
   LIBS hero_fly nlohmann_json::nlohmann_json)
 target_compile_definitions(test_fly PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# hero explore: mission files, and whole runs of the mission tree on the real mobility services in
+# the simulated mine (calm exploration, a dust blast with landing and resume, repeated blasts until
+# the recoveries are spent).
+hero_add_test(test_explore MODULE apps
+  SOURCES test_explore_mission.cpp test_explore_runs.cpp
+  LIBS hero_explore)
+target_compile_definitions(test_explore PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

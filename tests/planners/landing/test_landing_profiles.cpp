@@ -74,6 +74,7 @@ TEST(AttitudeLanding, BrakesAMovingVehicleThenLandsLevelAndReportsLanded) {
   moveSideways(sliding);
   AttitudeLandingParams no_brake;
   no_brake.max_brake_s = 0.0;
+  no_brake.damping_per_s = 0.0;
   AttitudeLanding level_only(no_brake);
   const Flown without = land(sliding, level_only);
   EXPECT_FALSE(without.braked);
@@ -103,6 +104,43 @@ TEST(AttitudeLanding, WithoutAGoodHorizontalVelocityItDescendsAtOnce) {
   const Flown f = land(b, profile);
   EXPECT_FALSE(f.braked);
   EXPECT_EQ(f.status, LandingStatus::Landed);
+}
+
+// A small attitude error (the estimate's roll off by 1 degree) makes a level descent drift; with a
+// Good velocity the profile damps it, without one it cannot.
+TEST(AttitudeLanding, AGoodVelocityDampsTheDriftOfTheDescent) {
+  const auto tilted = [](bool vxy_good) {
+    return [vxy_good](const sim::QuadrotorState& q) {
+      estimation::HeroState h = controllers::test::heroStateOf(q);
+      h.q_world_body =
+          h.q_world_body * Eigen::Quaterniond(Eigen::AngleAxisd(0.0175, Eigen::Vector3d::UnitX()));
+      h.quality.vxy = vxy_good;
+      return h;
+    };
+  };
+  Bench damped, level;
+  damped.takeOffAndHover(2.0);
+  level.takeOffAndHover(2.0);
+  damped.perceive = tilted(true);
+  level.perceive = tilted(false);
+  AttitudeLanding with;
+  AttitudeLandingParams no_damping;
+  no_damping.damping_per_s = 0.0;
+  AttitudeLanding without(no_damping);
+  const Eigen::Vector2d start_damped = damped.s.p_world.head<2>();
+  const Eigen::Vector2d start_level = level.s.p_world.head<2>();
+  const Flown d = land(damped, with);
+  const Flown l = land(level, without);
+  ASSERT_FALSE(damped.s.crash.has_value());
+  EXPECT_EQ(d.status, LandingStatus::Landed);
+  EXPECT_EQ(l.status, LandingStatus::Landed);
+  const double drift_damped = (damped.s.p_world.head<2>() - start_damped).norm();
+  const double drift_level = (level.s.p_world.head<2>() - start_level).norm();
+  std::printf(
+      "1 degree of roll error over a 2 m attitude landing: drift %.3f m damped, %.3f m not\n",
+      drift_damped, drift_level);
+  EXPECT_LT(drift_damped, 0.5 * drift_level);
+  EXPECT_LT(d.touchdown_horizontal_m_s, 0.12);
 }
 
 TEST(AttitudeLanding, AttitudeGoingBadFailsItAndTheOpenLoopLandingTakesOver) {

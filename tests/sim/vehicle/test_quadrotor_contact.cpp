@@ -187,6 +187,30 @@ TEST(QuadrotorContact, LandingOnARockFloorIsNotACrash) {
   EXPECT_TRUE(s.landed);
 }
 
+// A rough floor: a 0.15 m step 0.1 m ahead of where the vehicle lands, higher than its gear (0.08
+// m), so the front rotor guards end up below the step's top.
+TEST(QuadrotorContact, LandingBesideAFloorStepIsNotACrash) {
+  const QuadrotorParams params;
+  const auto floor = [](double x, double) { return x > 0.1 ? 0.15 : 0.0; };
+  const auto free = [&](const Eigen::Vector3d& p) { return p.z() > floor(p.x(), p.y()); };
+  const Quadrotor quad(params, VehicleWorld{floor, free});
+  QuadrotorState s;
+  s.p_world = {0, 0, 0.6};
+  const MotorCommand descend{
+      Eigen::Vector4d::Constant(speedForThrust(params, 0.8 * weight(params)))};
+  for (int i = 0; i < 200; ++i) s = quad.step(s, descend, kTickUs);
+  EXPECT_FALSE(s.crash.has_value());
+  ASSERT_TRUE(s.last_touchdown.has_value());
+  EXPECT_NEAR(s.p_world.z(), params.ground_clearance_m, 1e-9);
+  // The same step with rock above the floor (a boulder on it) is a crash.
+  const auto boulder = [&](const Eigen::Vector3d& p) { return p.z() > 0.0 && p.x() < 0.1; };
+  const Quadrotor blocked(params, VehicleWorld{[](double, double) { return 0.0; }, boulder});
+  QuadrotorState b;
+  b.p_world = {0, 0, 0.6};
+  for (int i = 0; i < 200 && !b.crash; ++i) b = blocked.step(b, descend, kTickUs);
+  EXPECT_TRUE(b.crash.has_value());
+}
+
 TEST(QuadrotorContact, ClimbingIntoTheCeilingIsACrash) {
   const QuadrotorParams params;
   const Quadrotor quad(params, VehicleWorld{flatFloor(0.0), inTunnel});

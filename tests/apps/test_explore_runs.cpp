@@ -1,0 +1,168 @@
+// hero explore end to end: the mission tree flies the simulated vehicle on the real mobility
+// services, with emulated odometry and the resiliency logic in the loop. One run per test (each
+// test is its own process under ctest), every figure of that run asserted in it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "apps/explore/explore_mission.hpp"
+#include "apps/explore/explore_runner.hpp"
+#include "apps/fly/fly_mission.hpp"
+
+namespace hero::explore {
+namespace {
+
+const std::string kDir = std::string(HERO_SOURCE_DIR) + "/missions/explore";
+
+const sim::MineWorld& mineEntrance() {
+  static const sim::MineWorld world =
+      sim::MineWorld::load(std::string(HERO_SOURCE_DIR) + "/missions/worlds/mine_entrance.yaml");
+  return world;
+}
+
+std::vector<const ActionSpan*> spansOf(const ExploreResult& r, const std::string& action) {
+  std::vector<const ActionSpan*> out;
+  for (const ActionSpan& a : r.actions) {
+    if (a.action == action) out.push_back(&a);
+  }
+  return out;
+}
+
+// The first row at or after t_s where the best service is not Global while airborne.
+std::optional<double> firstGlobalLossAfter(const ExploreResult& r, double t_s) {
+  for (const ExploreRow& row : r.rows) {
+    if (row.t_s >= t_s && !row.on_floor && row.best_service != "Global") return row.t_s;
+  }
+  return std::nullopt;
+}
+
+// The distance between the last touchdown and where the vehicle started (world frame, m).
+double lastTouchdownFromStart(const ExploreMission& m, const ExploreResult& r) {
+  const sim::Touchdown& t = r.touchdowns.back();
+  return std::hypot(t.p_world.x() - m.sim.start_x_m, t.p_world.y() - m.sim.start_y_m);
+}
+
+// Clean air: explore until the budget says home, fly home, land there; the tree ends in SUCCESS.
+TEST(ExploreCalm, ExploresTheAditFliesHomeAndLandsThere) {
+  const ExploreMission m = loadExploreMission(kDir + "/mine_entrance_calm.yaml");
+  ExploreRun run(m, mineEntrance());
+  run.runToEnd();
+  const ExploreResult r = run.result();
+
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.landed);
+  EXPECT_EQ(r.tree_status, "SUCCESS");
+  EXPECT_EQ(r.takeoffs, 1);
+  EXPECT_EQ(r.recoveries, 0);
+  EXPECT_EQ(r.tree_reinit_requests, 0);
+  // Explored for about the budget (120 s less the flight home and the reserve), on its own.
+  ASSERT_EQ(spansOf(r, "ExploreGlobal").size(), 1u);
+  EXPECT_GT(r.action_seconds.at("ExploreGlobal"), 60.0);
+  EXPECT_EQ(spansOf(r, "ExploreGlobal")[0]->status, "SUCCESS");
+  EXPECT_GE(r.stack.decisions, 2u);
+  EXPECT_GT(r.max_distance_from_start_m, 20.0);
+  // The map: a good part of the adit, and what it calls free is free.
+  EXPECT_GT(r.map_free_m3, 1000.0);
+  EXPECT_GT(r.map_free_true_fraction, 0.85);
+  EXPECT_LT(r.max_position_error_m, 0.6);
+  // Home is where it took off: the landing there is gentle.
+  ASSERT_FALSE(r.touchdowns.empty());
+  EXPECT_LT(lastTouchdownFromStart(m, r), 1.5);
+  EXPECT_LT(r.touchdowns.back().vertical_speed_m_s, 0.5);
+}
+
+// A blast fills the adit with dust: VIO (the only position source) is lost, the tree dead-reckons
+// on Local with a re-init request, lands 3 s after losing Global, recovers on the floor, takes off
+// again and resumes exploring on the map it kept.
+TEST(ExploreDust, LandsThreeSecondsAfterLosingGlobalRecoversAndResumesOnTheKeptMap) {
+  const ExploreMission m = loadExploreMission(kDir + "/mine_entrance_dust.yaml");
+  ExploreRun run(m, mineEntrance());
+  // To the first touchdown after the blast (it starts at 30 s), then to the second take-off.
+  while (!run.finished() && !(run.now() > 31'000'000 && run.truth().on_floor)) {
+    run.advance(100'000);
+  }
+  const std::size_t free_at_landing = run.stack().map().counts().free_voxels;
+  while (!run.finished() && run.runningAction() != "Takeoff") run.advance(100'000);
+  const std::size_t free_at_relaunch = run.stack().map().counts().free_voxels;
+  run.runToEnd();
+  const ExploreResult r = run.result();
+
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.landed);
+  EXPECT_EQ(r.tree_status, "SUCCESS");
+  // Global is lost in the blast; Local takes over at once (the next tick) with a re-init request.
+  const std::optional<double> loss = firstGlobalLossAfter(r, 30.0);
+  ASSERT_TRUE(loss.has_value());
+  const auto local = spansOf(r, "WallFollow");
+  ASSERT_FALSE(local.empty());
+  EXPECT_NEAR(local[0]->start_s, *loss, 0.15);
+  // The attitude landing starts 3 s after Global was lost (one tick of 0.1 s, rows every 20 ms).
+  const auto landings = spansOf(r, "AttitudeLand");
+  ASSERT_GE(landings.size(), 2u);  // the fail-safe landing, then the one at home
+  EXPECT_NEAR(landings[0]->start_s - *loss, 3.0, 0.15);
+  EXPECT_EQ(landings[0]->status, "SUCCESS");
+  // On the floor: one recovery, a second re-init request, the dust let settle, Global held.
+  EXPECT_EQ(r.recoveries, 1);
+  EXPECT_EQ(r.tree_reinit_requests, 2);
+  ASSERT_EQ(spansOf(r, "Sleep").size(), 1u);
+  EXPECT_NEAR(spansOf(r, "Sleep")[0]->end_s - spansOf(r, "Sleep")[0]->start_s, 10.0, 0.15);
+  EXPECT_EQ(r.takeoffs, 2);
+  // Dead reckoning on the flow's velocity held the position while VIO was lost and the vehicle
+  // stood on the floor, so the re-initialised VIO, anchored there, agrees with the kept map (the
+  // IMU-only dead reckoning drifted about 7 m in those 20 s).
+  EXPECT_LT(r.max_position_error_m, 0.6);
+  // Resumed with the map and frontiers kept, and explored further on it.
+  EXPECT_GE(free_at_relaunch, free_at_landing);
+  EXPECT_GT(r.map_free_voxels, free_at_relaunch + free_at_relaunch / 10);
+  const auto explores = spansOf(r, "ExploreGlobal");
+  ASSERT_EQ(explores.size(), 2u);
+  EXPECT_GT(explores[1]->end_s - explores[1]->start_s, 15.0);
+  EXPECT_EQ(explores[1]->status, "SUCCESS");
+  ASSERT_FALSE(r.touchdowns.empty());
+  EXPECT_LT(lastTouchdownFromStart(m, r), 2.0);
+}
+
+// Blast after blast: every sortie ends in a fail-safe landing; after max_recoveries (3) the tree
+// lands for good and fails, and never takes off a fifth time.
+TEST(ExploreRepeatedDust, RetriesAreBoundedAndTheTreeLandsForGood) {
+  std::string text = fly::readMissionFile(kDir + "/mine_entrance_dust.yaml");
+  const std::string blast = "    - name: blast";
+  const std::size_t at = text.find(blast);
+  ASSERT_NE(at, std::string::npos);
+  text = text.substr(0, at);
+  // A budget that outlasts the four sorties (it counts from the first exploration, floor time too).
+  const std::string budget = "exploration: {max_duration_s: 90";
+  ASSERT_NE(text.find(budget), std::string::npos);
+  text.replace(text.find(budget), budget.size(), "exploration: {max_duration_s: 1000");
+  for (int k = 0; k < 4; ++k) {
+    text += "    - {name: blast" + std::to_string(k) + ", start_s: " + std::to_string(30 + 45 * k) +
+            ", rise_s: 2, hold_s: 10, settle_s: 4, peak_density: 0.6}\n";
+  }
+  const ExploreMission m = parseExploreMission(text, kDir + "/repeated_dust.yaml");
+  ExploreRun run(m, mineEntrance());
+  run.runToEnd();
+  const ExploreResult r = run.result();
+
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.landed);
+  EXPECT_EQ(r.tree_status, "FAILURE");
+  EXPECT_EQ(r.recoveries, 3);
+  EXPECT_EQ(r.takeoffs, 4);
+  EXPECT_EQ(spansOf(r, "Sleep").size(), 3u);
+  // Every sortie's fail-safe landing began about 3 s after Global was lost.
+  const auto landings = spansOf(r, "AttitudeLand");
+  ASSERT_EQ(landings.size(), 4u);
+  for (std::size_t k = 0; k < landings.size(); ++k) {
+    const std::optional<double> loss =
+        firstGlobalLossAfter(r, 30.0 + 45.0 * static_cast<double>(k));
+    ASSERT_TRUE(loss.has_value()) << k;
+    EXPECT_NEAR(landings[k]->start_s - *loss, 3.0, 0.15) << k;
+  }
+}
+
+}  // namespace
+}  // namespace hero::explore
