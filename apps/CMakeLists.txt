@@ -27,11 +27,13 @@ add_library(hero_explore
   explore/explore_mission.cpp
   explore/explore_runner.cpp
   explore/explore_report.cpp
+  explore/run_lcm_log.cpp
 )
 hero_target_defaults(hero_explore)
 target_link_libraries(hero_explore
   PUBLIC hero_fly hero_planners_services
-  PRIVATE hero_bt_xml hero_bt_observers hero_bt_domain hero_mobility_services yaml-cpp
+  PRIVATE hero_bt_xml hero_bt_observers hero_bt_domain hero_mobility_services hero_estimation_lcm
+          yaml-cpp
           nlohmann_json::nlohmann_json)
 
 add_executable(hero

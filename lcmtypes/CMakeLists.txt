@@ -8,6 +8,7 @@ set(hero_lcm_files
   hero_state_t.lcm
   reinit_request_t.lcm
   resiliency_event_t.lcm
+  bt_event_t.lcm
 )
 set(hero_lcm_generated_dir ${CMAKE_BINARY_DIR}/generated)
 

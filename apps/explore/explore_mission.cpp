@@ -30,6 +30,11 @@ ExploreMission parseExploreMission(const std::string& yaml_text, const std::stri
     r.failKey(r.get("tree"), "tree", "no such file: " + m.tree_path);
   }
   r.number("tick_rate_hz", m.tick_rate_hz, 0.1, 100.0);
+  if (m.tick_rate_hz > m.sim.controller_rate_hz) {
+    r.failKey(r.get("tick_rate_hz"), "tick_rate_hz",
+              "faster than controller_rate_hz (" + std::to_string(m.sim.controller_rate_hz) +
+                  " Hz): the tree is ticked on controller periods");
+  }
   r.number("end_hold_s", m.end_hold_s, 0.0, 60.0);
   r.number("map_min_range_m", m.map_min_range_m, 0.3, 5.0);
   m.stack.map.min_range_m = m.map_min_range_m;

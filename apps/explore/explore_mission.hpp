@@ -14,7 +14,8 @@ using fly::MissionError;
 struct ExploreMission {
   fly::FlyMission sim;    // no setpoints
   std::string tree_path;  // absolute
-  // The tree is ticked this often, (0, 100] Hz.
+  // The tree is ticked this often, [0.1, 100] Hz and at most the controller rate (ticks happen on
+  // controller periods).
   double tick_rate_hz = 10.0;
   // The mobility services (map, frontiers, planners, local behaviors, landings); the mission file
   // sets the exploration budget and the cruise speed, the rest are the defaults.

@@ -21,6 +21,7 @@ std::string summaryJson(const ExploreMission& mission, const ExploreResult& r) {
   j["crash"] = fly::crashJson(r.crash);
   j["landed"] = r.landed;
   j["tree_status"] = r.tree_status;
+  j["tree_error"] = r.tree_error.empty() ? json(nullptr) : json(r.tree_error);
   j["tree_end_s"] = r.tree_end_s ? json(*r.tree_end_s) : json(nullptr);
   j["ticks"] = r.ticks;
   j["takeoffs"] = r.takeoffs;
@@ -52,6 +53,7 @@ std::string summaryJson(const ExploreMission& mission, const ExploreResult& r) {
   j["max_position_error_m"] = r.max_position_error_m;
   j["switches"] = r.switches;
   j["reinit_requests"] = r.reinit_requests;
+  j["lcm_messages"] = r.lcm_messages;
   j["mobility"] = {{"scans_inserted", r.stack.scans_inserted},
                    {"scans_not_mapped", r.stack.scans_not_mapped},
                    {"plans", r.stack.plans},

@@ -7,10 +7,12 @@
 #include <cstdio>
 #include <utility>
 
+#include "apps/explore/run_lcm_log.hpp"
 #include "apps/fly/sim_loop.hpp"
 #include "executive/bt/clock.hpp"
 #include "executive/bt/observers/btlog_writer.hpp"
 #include "executive/bt/script/enum_registry.hpp"
+#include "executive/bt/tick_error.hpp"
 #include "executive/bt/xml/default_registry.hpp"
 #include "executive/bt/xml/loader.hpp"
 #include "executive/domain/domain_nodes.hpp"
@@ -50,16 +52,23 @@ class CountingReinitRequester final : public mobility::ReinitRequester {
 // Instant actions (scripts, AlwaysSuccess) never run and are not recorded.
 class ActionRecorder final : public bt::TreeObserver {
  public:
+  explicit ActionRecorder(RunLcmLog* log) : log_(log) {}
+
   void onTransition(std::uint64_t, TimeUs now_us, const bt::TreeNode& node, bt::NodeStatus from,
                     bt::NodeStatus to) override {
     if (node.kind() != bt::NodeKind::Action) return;
     const double t_s = static_cast<double>(now_us) * 1e-6;
-    if (to == bt::NodeStatus::Running && from != bt::NodeStatus::Running) {
+    const bool starts = to == bt::NodeStatus::Running && from != bt::NodeStatus::Running;
+    const bool ends = from == bt::NodeStatus::Running && to != bt::NodeStatus::Running;
+    if (log_ != nullptr && (starts || ends)) {
+      log_->btTransition(now_us, node.uid(), node.id(), node.name(), node.path(), from, to);
+    }
+    if (starts) {
       open_.emplace_back(node.uid(), spans_.size());
       spans_.push_back({node.id(), node.name(), t_s, t_s, bt::toString(to)});
       events_.push_back(csvHead(now_us) + "bt," + node.name() + "," + bt::toString(from) + "," +
                         bt::toString(to) + ",\"" + node.id() + " " + node.path() + "\"");
-    } else if (from == bt::NodeStatus::Running && to != bt::NodeStatus::Running) {
+    } else if (ends) {
       const auto it = std::find_if(open_.begin(), open_.end(),
                                    [&](const auto& o) { return o.first == node.uid(); });
       if (it == open_.end()) return;
@@ -84,6 +93,7 @@ class ActionRecorder final : public bt::TreeObserver {
   const std::vector<std::string>& events() const { return events_; }
 
  private:
+  RunLcmLog* log_;
   std::vector<std::pair<std::uint16_t, std::size_t>> open_;  // uid, index in spans_
   std::vector<ActionSpan> spans_;
   std::vector<std::string> events_;
@@ -101,8 +111,14 @@ const bt::script::EnumRegistry& heroEnums() {
 }  // namespace
 
 struct ExploreRun::Impl final : fly::SimClient {
-  Impl(const ExploreMission& mission, const sim::MineWorld& world, const std::filesystem::path& log)
-      : m(mission), loop(m.sim, world, true), stack(m.stack), reinit(loop.logic()) {
+  Impl(const ExploreMission& mission, const sim::MineWorld& world, const ExploreOutputs& out)
+      : m(mission),
+        loop(m.sim, world, true),
+        stack(m.stack),
+        reinit(loop.logic()),
+        lcm_log(out.lcm_log.empty() ? nullptr
+                                    : std::make_unique<RunLcmLog>(out.lcm_log, streamNames(m))),
+        recorder(lcm_log.get()) {
     bt::NodeRegistry registry = bt::defaultRegistry();
     bt::domain::registerDomainNodes(registry);
     bt::domain::registerServiceNodes(registry,
@@ -113,8 +129,8 @@ struct ExploreRun::Impl final : fly::SimClient {
     tree = bt::loadTreeFromFile(m.tree_path, registry, clock, options);
     writer = std::make_unique<bt::domain::HeroBlackboardWriter>(tree->rootBlackboard());
     tree->addObserver(&recorder);
-    if (!log.empty()) {
-      btlog = std::make_unique<bt::BtlogWriter>(*tree, registry, log);
+    if (!out.btlog.empty()) {
+      btlog = std::make_unique<bt::BtlogWriter>(*tree, registry, out.btlog);
       tree->addObserver(btlog.get());
     }
     tick_period_us = static_cast<TimeUs>(std::llround(1e6 / m.tick_rate_hz));
@@ -176,13 +192,42 @@ struct ExploreRun::Impl final : fly::SimClient {
     clock.set(t);
     reinit.setNow(t);
     writer->write(hero, t);
-    tree_status = tree->tickOnce();
+    try {
+      tree_status = tree->tickOnce();
+    } catch (const bt::TickError& e) {
+      // The tree cannot go on; the vehicle keeps the last command's setpoint until the run ends.
+      tree_error = e.what();
+      errored = true;
+      tree_end_us = t;
+      done = true;
+      return;
+    }
     ++ticks;
     if (bt::isCompleted(tree_status)) tree_end_us = t;
   }
 
+  void onOdometry(int stream, const estimation::OdometrySample& sample) override {
+    if (lcm_log) lcm_log->odometry(stream, sample, loop.now());
+  }
+  void onImu(const estimation::ImuSample& sample) override {
+    if (lcm_log) lcm_log->imu(sample);
+  }
+  void onEvent(const estimation::ResiliencyEvent& event) override {
+    if (lcm_log) lcm_log->event(event);
+  }
+  void onReinitRequest(const estimation::ReinitRequest& request) override {
+    if (lcm_log) lcm_log->reinit(request);
+  }
+
+  static std::vector<std::string> streamNames(const ExploreMission& m) {
+    std::vector<std::string> names;
+    for (const auto& sc : m.sim.resiliency.streams) names.push_back(sc.name);
+    return names;
+  }
+
   void record() override {
     const estimation::HeroState& hero = loop.estimate();
+    if (lcm_log) lcm_log->state(hero, loop.now());
     ExploreRow row;
     row.t_s = static_cast<double>(loop.now()) * 1e-6;
     row.p_true = loop.missionPosition();
@@ -203,13 +248,16 @@ struct ExploreRun::Impl final : fly::SimClient {
   planners::MobilityStack stack;
   CountingReinitRequester reinit;
   bt::ManualClock clock;
+  std::unique_ptr<RunLcmLog> lcm_log;
+  ActionRecorder recorder;
   std::unique_ptr<bt::Tree> tree;
   std::unique_ptr<bt::domain::HeroBlackboardWriter> writer;
-  ActionRecorder recorder;
   std::unique_ptr<bt::BtlogWriter> btlog;
 
   TimeUs tick_period_us = 100'000, next_tick_us = 0;
   bt::NodeStatus tree_status = bt::NodeStatus::Idle;
+  bool errored = false;
+  std::string tree_error;
   std::optional<TimeUs> tree_end_us;
   std::uint64_t ticks = 0;
   bool done = false;
@@ -221,8 +269,8 @@ struct ExploreRun::Impl final : fly::SimClient {
 };
 
 ExploreRun::ExploreRun(const ExploreMission& mission, const sim::MineWorld& world,
-                       const std::filesystem::path& btlog)
-    : impl_(std::make_unique<Impl>(mission, world, btlog)) {}
+                       const ExploreOutputs& outputs)
+    : impl_(std::make_unique<Impl>(mission, world, outputs)) {}
 ExploreRun::~ExploreRun() = default;
 
 void ExploreRun::advance(TimeUs dt_us) {
@@ -269,7 +317,8 @@ ExploreResult ExploreRun::result() const {
   r.crashed = loop.crashed();
   r.crash = loop.truth().crash;
   r.landed = loop.truth().landed && !loop.controllerStatus().motors_armed;
-  r.tree_status = bt::toString(d.tree_status);
+  r.tree_status = d.errored ? "ERROR" : bt::toString(d.tree_status);
+  r.tree_error = d.tree_error;
   if (d.tree_end_us) r.tree_end_s = static_cast<double>(*d.tree_end_us) * 1e-6;
   r.ticks = d.ticks;
   r.actions = d.recorder.spans(r.sim_time_s);
@@ -317,7 +366,8 @@ ExploreResult ExploreRun::result() const {
       r.event_log.begin(), r.event_log.end(), [](const std::string& a, const std::string& b) {
         return std::stod(a.substr(0, a.find(','))) < std::stod(b.substr(0, b.find(',')));
       });
-  for (const auto& sc : d.m.sim.resiliency.streams) r.stream_names.push_back(sc.name);
+  r.stream_names = Impl::streamNames(d.m);
+  r.lcm_messages = d.lcm_log ? d.lcm_log->messages() : 0;
   r.rows = d.rows;
   return r;
 }

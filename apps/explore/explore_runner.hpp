@@ -54,8 +54,10 @@ struct ExploreResult {
   std::optional<sim::Crash> crash;  // world frame
   bool landed = false;              // at the end: on the floor, at rest, motors off
   // The tree: its status at the end (SUCCESS: explored and home; FAILURE: landed for good;
-  // RUNNING: max_duration_s ran out first), when it finished, how many ticks.
+  // RUNNING: max_duration_s ran out first; ERROR: a TickError), when it finished, how many ticks.
   std::string tree_status = "IDLE";
+  // A TickError of the tree (a run-time value it could not use) ended the run: its message.
+  std::string tree_error;
   std::optional<double> tree_end_s;
   std::uint64_t ticks = 0;
   // Every action the tree ran, in order, and the seconds each action type ran in total.
@@ -76,6 +78,7 @@ struct ExploreResult {
   int switches = 0;
   int reinit_requests = 0;  // all of the resiliency logic's requests to streams
   planners::MobilityStackStats stack;
+  std::size_t lcm_messages = 0;  // written to the LCM log
   // events.csv rows: "t_s,kind,subject,from,to,\"reason\"" — the resiliency logic's events and
   // the tree's action transitions (kind "bt").
   std::vector<std::string> event_log;
@@ -83,19 +86,25 @@ struct ExploreResult {
   std::vector<ExploreRow> rows;
 };
 
+// Files a run writes as it goes (none when a path is empty).
+struct ExploreOutputs {
+  std::filesystem::path btlog;    // the tree's Groot2 log
+  std::filesystem::path lcm_log;  // the bus of the run (apps/explore/run_lcm_log.hpp)
+};
+
 class ExploreRun {
  public:
-  // The world must outlive the run. btlog: where to write the tree's Groot2 log (none when
-  // empty). Throws MissionError (start not free, a component refusing its configuration) and
-  // bt::LoadFailure (a tree that does not load).
+  // The world must outlive the run. Throws MissionError (start not free, a component refusing its
+  // configuration), bt::LoadFailure (a tree that does not load) and std::runtime_error (an output
+  // that cannot be written).
   ExploreRun(const ExploreMission& mission, const sim::MineWorld& world,
-             const std::filesystem::path& btlog = {});
+             const ExploreOutputs& outputs = {});
   ~ExploreRun();
   ExploreRun(const ExploreRun&) = delete;
   ExploreRun& operator=(const ExploreRun&) = delete;
 
   // Advances by up to dt_us (whole 1 ms steps); stops early when the run is over. A TickError of
-  // the tree ends the run and is rethrown.
+  // the tree ends the run (result().tree_status "ERROR", tree_error its message).
   void advance(TimeUs dt_us);
   // Runs to the end: the tree finished (and end_hold_s passed), a crash, or max_duration_s.
   // `progress` is called about once per simulated second.

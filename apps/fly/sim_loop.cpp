@@ -128,7 +128,10 @@ struct SimLoop::Impl {
     for (std::size_t i = 0; i < streams.size(); ++i) {
       samples.clear();
       streams[i].step(truth, here, env, samples);
-      for (const auto& s : samples) logic.addOdometry(logic_index[i], s);
+      for (const auto& s : samples) {
+        logic.addOdometry(logic_index[i], s);
+        client.onOdometry(logic_index[i], s);
+      }
     }
     // The IMU reports the mean of its period (as a real one filters and decimates internally),
     // so a touchdown's short deceleration spike is seen whatever its phase.
@@ -142,7 +145,11 @@ struct SimLoop::Impl {
       imu_force_sum.setZero();
       imu_rate_sum.setZero();
       imu_steps = 0;
-      if (env.delivers(sim::SensorId::Imu, t)) logic.addImu(imu.measure(t, force, rate));
+      if (env.delivers(sim::SensorId::Imu, t)) {
+        const estimation::ImuSample reading = imu.measure(t, force, rate);
+        logic.addImu(reading);
+        client.onImu(reading);
+      }
     }
     if (t >= next_control_us) {
       next_control_us += control_period_us;
@@ -154,8 +161,9 @@ struct SimLoop::Impl {
     }
   }
 
-  void drainLogic() {
+  void drainLogic(SimClient& client) {
     for (const auto& e : logic.events()) {
+      client.onEvent(e);
       ++events;
       if (e.kind == estimation::EventKind::Switch) ++switches;
       char head[64];
@@ -166,6 +174,7 @@ struct SimLoop::Impl {
     }
     logic.clearEvents();
     for (const auto& r : logic.reinitRequests()) {
+      client.onReinitRequest(r);
       ++reinit_requests;
       for (auto& stream : streams) {
         if (stream.spec().name == r.stream) stream.requestReinit(t);
@@ -176,7 +185,7 @@ struct SimLoop::Impl {
 
   void control(SimClient& client) {
     const estimation::HeroState& hero = logic.update(t);
-    drainLogic();
+    drainLogic(client);
     if (hero.valid && hero.quality.p) {
       const Eigen::Vector3d err = hero.p_world - missionPosition();
       max_position_error_m = std::max(max_position_error_m, err.norm());

@@ -30,6 +30,10 @@ class PointCloud;
 }
 namespace hero::estimation {
 struct LidarPoint;
+struct OdometrySample;
+struct ImuSample;
+struct ResiliencyEvent;
+struct ReinitRequest;
 class ResiliencyLogic;
 }  // namespace hero::estimation
 
@@ -48,6 +52,18 @@ class SimClient {
   }
   // At the mission's csv rate, after the step's control.
   virtual void record() {}
+  // What went to and came from the resiliency logic, as it happened (for a run log): each sample
+  // of emulated stream `stream` (the configuration's index), each IMU reading, each event and
+  // re-init request of the logic.
+  virtual void onOdometry(int stream, const estimation::OdometrySample& sample) {
+    static_cast<void>(stream);
+    static_cast<void>(sample);
+  }
+  virtual void onImu(const estimation::ImuSample& sample) { static_cast<void>(sample); }
+  virtual void onEvent(const estimation::ResiliencyEvent& event) { static_cast<void>(event); }
+  virtual void onReinitRequest(const estimation::ReinitRequest& request) {
+    static_cast<void>(request);
+  }
 };
 
 class SimLoop {

@@ -1,4 +1,5 @@
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -41,7 +42,7 @@ int exploreCommand(const std::vector<std::string>& args) {
 
   // The only wall clock of a run: how long it took, for the user.
   const auto wall_start = std::chrono::steady_clock::now();
-  explore::ExploreRun run(mission, world, dir / "tree.btlog");
+  explore::ExploreRun run(mission, world, {dir / "tree.btlog", dir / "run.lcmlog"});
   run.runToEnd([&](const explore::ExploreRun& r) {
     if (quiet) return;
     const estimation::HeroState& hero = r.estimate();
@@ -81,10 +82,15 @@ int exploreCommand(const std::vector<std::string>& args) {
         result.max_distance_from_start_m, result.max_position_error_m);
     std::printf(
         "switches %d, re-init requests %d (%d from the tree); wrote "
-        "%s/{summary.json,state.csv,events.csv,map.bt,tree.btlog}\n",
+        "%s/{summary.json,state.csv,events.csv,map.bt,tree.btlog,run.lcmlog}\n",
         result.switches, result.reinit_requests, result.tree_reinit_requests, out->c_str());
   }
-  return result.crashed ? 1 : 0;
+  if (!result.tree_error.empty()) {
+    std::fprintf(stderr, "hero explore: the tree stopped with an error: %s\n",
+                 result.tree_error.c_str());
+  }
+  if (result.crashed) return 1;
+  return result.tree_status == "SUCCESS" ? 0 : 3;
 }
 
 }  // namespace hero::app

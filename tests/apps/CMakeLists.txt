@@ -15,6 +15,6 @@ target_compile_definitions(test_fly PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DI
 # the simulated mine (calm exploration, a dust blast with landing and resume, repeated blasts until
 # the recoveries are spent).
 hero_add_test(test_explore MODULE apps
-  SOURCES test_explore_mission.cpp test_explore_runs.cpp
-  LIBS hero_explore)
+  SOURCES test_explore_mission.cpp test_explore_runs.cpp test_explore_outputs.cpp
+  LIBS hero_explore hero_lcmtypes)
 target_compile_definitions(test_explore PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
