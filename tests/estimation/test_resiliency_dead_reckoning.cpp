@@ -1,0 +1,203 @@
+// Dead reckoning while no stream is selected (docs/resiliency_logic.md, Continuity and The quality
+// vector): with a Healthy velocity source the position integrates its velocity, without one it is
+// the filter's IMU-only position; and with imu_rate_output, a stream selected again after such a
+// time is not replaced by the filter's drifted position before the filter has fused a pose again.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "estimation/resiliency_logic.hpp"
+
+using namespace hero::estimation;
+using hero::TimeUs;
+
+namespace {
+
+constexpr TimeUs kImuPeriod = 5'000;      // 200 Hz
+constexpr TimeUs kStreamPeriod = 50'000;  // 20 Hz, both streams
+constexpr double kGravity = 9.81;
+
+// A vehicle standing still at `kRestPosition` (level, heading along x) with a VIO-like pose stream
+// ("vio") and, optionally, an optical-flow-like velocity stream ("flow"), plus a 200 Hz IMU.
+const Eigen::Vector3d kRestPosition(1.0, 2.0, 1.0);
+
+struct Rig {
+  Rig(bool with_flow, bool imu_rate_output) : logic(config(with_flow, imu_rate_output)) {
+    vio = logic.streamIndex("vio");
+    flow = logic.streamIndex("flow");
+  }
+
+  static ResiliencyConfig config(bool with_flow, bool imu_rate_output) {
+    ResiliencyConfig c;
+    StreamConfig vio;
+    vio.name = "vio";
+    vio.rank = 0;
+    vio.provides = kPosition | kAttitude | kBodyVelocity | kAngularRate;
+    vio.reinit.probation_s = 1.0;
+    c.streams.push_back(vio);
+    if (with_flow) {
+      StreamConfig flow;
+      flow.name = "flow";
+      flow.rank = 1;
+      flow.provides = kBodyVelocity | kHeight | kVerticalVelocity;
+      flow.reinit.probation_s = 1.0;
+      c.streams.push_back(flow);
+    }
+    c.imu.enabled = true;
+    c.imu_rate_output = imu_rate_output;
+    return c;
+  }
+
+  // Steps time in IMU periods up to `end`: IMU sample, stream samples when due, update; `observe`
+  // sees every state update() returns.
+  void run(TimeUs end, const std::function<void(const HeroState&)>& observe = {}) {
+    for (; t_us <= end; t_us += kImuPeriod) {
+      ImuSample imu;
+      imu.stamp_us = t_us;
+      imu.accel_m_s2 = Eigen::Vector3d(0, 0, kGravity) + accel_bias;
+      logic.addImu(imu);
+      if (t_us >= kStreamsStartUs && t_us % kStreamPeriod == 0 && vio_publishing) {
+        OdometrySample s;
+        s.stamp_us = t_us;
+        s.fields = kPosition | kAttitude | kBodyVelocity | kAngularRate;
+        s.p_world = vio_origin + kRestPosition;
+        s.reset_counter = vio_reset_counter;
+        logic.addOdometry(vio, s);
+      }
+      if (flow >= 0 && t_us >= kStreamsStartUs && t_us % kStreamPeriod == kStreamPeriod / 2) {
+        OdometrySample s;
+        s.stamp_us = t_us;
+        s.fields = kBodyVelocity | kHeight | kVerticalVelocity;
+        s.v_body = flow_v_body;
+        s.height_m = kRestPosition.z();
+        s.vz_m_s = 0.0;
+        logic.addOdometry(flow, s);
+      }
+      const HeroState& st = logic.update(t_us);
+      if (st.quality.p) last_good = st;
+      if (observe) observe(st);
+    }
+  }
+
+  // Runs the fault-free start (vio selected, the filter has learnt the IMU at rest), then stops
+  // vio and from then on applies `bias` to the accelerometer, for `bad_for` after vio went Bad
+  // (`observe` sees the states of that time).
+  void loseVio(const Eigen::Vector3d& bias, TimeUs bad_for,
+               const std::function<void(const HeroState&)>& observe = {}) {
+    run(6'000'000);
+    ASSERT_TRUE(logic.state().quality.p);
+    ASSERT_EQ(logic.state().selected, vio);
+    vio_publishing = false;
+    accel_bias = bias;
+    while (logic.state().quality.p && t_us < 7'000'000) run(t_us);
+    ASSERT_FALSE(logic.state().quality.p);
+    at_loss = last_good;
+    run(t_us + bad_for, [&](const HeroState& st) {
+      EXPECT_FALSE(st.quality.p);
+      EXPECT_TRUE(st.quality.att);
+      if (observe) observe(st);
+    });
+  }
+
+  static constexpr TimeUs kStreamsStartUs = 1'000'000;  // the IMU runs from t = 0
+
+  ResiliencyLogic logic;
+  int vio = -1;
+  int flow = -1;
+  TimeUs t_us = 0;
+  bool vio_publishing = true;
+  std::uint32_t vio_reset_counter = 0;
+  Eigen::Vector3d vio_origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d flow_v_body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
+  HeroState last_good;  // the last state with p Good
+  HeroState at_loss;    // last_good when vio went Bad
+};
+
+constexpr TimeUs kBadFor = 10'000'000;
+// Accelerometer bias once vio is lost. Integrated twice it would be 0.5 * 0.2 * 10^2 = 10 m in 10
+// s; the filter's gravity update takes part of it for a tilt, and its IMU-only position still
+// drifts metres (about 2.7 m here), far beyond what the velocity source's dead reckoning allows.
+const Eigen::Vector3d kAccelBias(0.2, 0.0, 0.0);
+
+}  // namespace
+
+TEST(ResiliencyDeadReckoning, StandingStillWithAVelocitySourceThePositionDoesNotDriftWithTheImu) {
+  Rig rig(/*with_flow=*/true, /*imu_rate_output=*/false);
+  ASSERT_NO_FATAL_FAILURE(rig.loseVio(kAccelBias, kBadFor));
+  const HeroState& st = rig.logic.state();
+  EXPECT_TRUE(st.quality.vxy);  // flow is the velocity source
+  EXPECT_EQ(st.streams[static_cast<std::size_t>(rig.flow)].state, StreamState::Healthy);
+  EXPECT_LT((rig.at_loss.p_world - kRestPosition).norm(), 0.02);
+  const double moved = (st.p_world - rig.at_loss.p_world).norm();
+  RecordProperty("moved_m", std::to_string(moved));
+  EXPECT_LT(moved, 0.03);
+}
+
+TEST(ResiliencyDeadReckoning,
+     WithAVelocitySourceThePositionIntegratesItsVelocityRotatedToTheWorld) {
+  Rig rig(/*with_flow=*/true, /*imu_rate_output=*/false);
+  rig.run(6'000'000);
+  const Eigen::Vector3d v_body(0.5, 0.0, 0.0);  // level, heading x: 0.5 m/s along world x
+  rig.flow_v_body = v_body;
+  // p += R v dt with R the filter's attitude at each step (the accelerometer bias tilts it by
+  // about bias / g, so a little of the motion goes into z).
+  Eigen::Vector3d integrated = Eigen::Vector3d::Zero();
+  TimeUs prev_us = 0;
+  rig.loseVio(kAccelBias, kBadFor, [&](const HeroState& st) {
+    if (prev_us == 0) prev_us = rig.at_loss.stamp_us;
+    integrated += st.q_world_body * v_body * hero::toSeconds(st.stamp_us - prev_us);
+    prev_us = st.stamp_us;
+  });
+  ASSERT_FALSE(HasFatalFailure());
+  const HeroState& st = rig.logic.state();
+  EXPECT_TRUE(st.quality.vxy);
+  EXPECT_EQ(st.streams[static_cast<std::size_t>(rig.flow)].state, StreamState::Healthy);
+  const double dt = hero::toSeconds(st.stamp_us - rig.at_loss.stamp_us);
+  EXPECT_GT(dt, 9.9);
+  const Eigen::Vector3d moved = st.p_world - rig.at_loss.p_world;
+  RecordProperty("moved_x_m", std::to_string(moved.x()));
+  RecordProperty("moved_z_m", std::to_string(moved.z()));
+  EXPECT_LT((moved - integrated).norm(), 0.01);
+  EXPECT_NEAR(moved.x(), 0.5 * dt, 0.05);
+  EXPECT_NEAR(moved.y(), 0.0, 0.05);
+  EXPECT_LT(std::abs(moved.z()), 0.25);  // tilt well under 0.05 rad
+}
+
+TEST(ResiliencyDeadReckoning, WithoutAVelocitySourceThePositionIsTheFiltersImuOnlyPosition) {
+  Rig rig(/*with_flow=*/false, /*imu_rate_output=*/false);
+  ASSERT_NO_FATAL_FAILURE(rig.loseVio(kAccelBias, kBadFor));
+  const HeroState& st = rig.logic.state();
+  EXPECT_FALSE(st.quality.vxy);
+  const Eigen::Vector3d moved = st.p_world - rig.at_loss.p_world;
+  RecordProperty("moved_m", std::to_string(moved.norm()));
+  EXPECT_GT(moved.norm(), 0.5);  // the old path: the IMU bias drifts the position
+  EXPECT_GT(moved.x(), 0.0);     // along the bias
+}
+
+TEST(ResiliencyDeadReckoning, AStreamSelectedAgainAfterDeadReckoningContinuesWithoutASpike) {
+  Rig rig(/*with_flow=*/true, /*imu_rate_output=*/true);
+  ASSERT_NO_FATAL_FAILURE(rig.loseVio(kAccelBias, kBadFor));
+  const Eigen::Vector3d before = rig.at_loss.p_world;
+  // vio re-initialised by itself: a new origin, the reset counter bumped.
+  rig.vio_reset_counter = 1;
+  rig.vio_origin = Eigen::Vector3d(-30.0, 12.0, 2.0);
+  rig.vio_publishing = true;
+  bool selected_again = false;
+  double max_offset = 0.0;
+  int good_updates = 0;
+  rig.run(rig.t_us + 5'000'000, [&](const HeroState& st) {
+    selected_again |= st.quality.p;
+    if (!selected_again) return;
+    EXPECT_TRUE(st.quality.p);
+    ++good_updates;
+    max_offset = std::max(max_offset, (st.p_world - before).norm());
+  });
+  ASSERT_TRUE(selected_again);
+  EXPECT_EQ(rig.logic.state().selected, rig.vio);
+  EXPECT_GT(good_updates, 100);
+  RecordProperty("max_offset_m", std::to_string(max_offset));
+  EXPECT_LT(max_offset, 0.2);
+}
