@@ -27,6 +27,7 @@ add_library(hero_explore
   explore/explore_mission.cpp
   explore/explore_runner.cpp
   explore/explore_report.cpp
+  explore/explore_plot.cpp
   explore/run_lcm_log.cpp
 )
 hero_target_defaults(hero_explore)

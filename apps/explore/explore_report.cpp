@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "apps/explore/explore_plot.hpp"
 #include "apps/fly/report_io.hpp"
 
 namespace hero::explore {
@@ -90,6 +91,7 @@ void writeExploreReport(const ExploreMission& mission, const ExploreResult& r,
   std::ofstream events = fly::openForWriting(dir / "events.csv");
   events << "t_s,kind,subject,from,to,reason\n";
   for (const std::string& e : r.event_log) events << e << "\n";
+  fly::openForWriting(dir / "report.svg") << reportSvg(mission, r);
 }
 
 }  // namespace hero::explore

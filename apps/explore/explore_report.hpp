@@ -1,7 +1,8 @@
 #pragma once
 // The run folder of `hero explore`: summary.json (the figures), state.csv (truth vs estimate,
 // quality, the tree's running action), events.csv (resiliency events and the tree's action
-// transitions); the command adds map.bt and tree.btlog. Columns and fields: docs/hero_explore.md.
+// transitions), report.svg (apps/explore/explore_plot.hpp); the run itself writes tree.btlog and
+// run.lcmlog, the command map.bt. Columns and fields: docs/hero_explore.md.
 #include <string>
 
 #include "apps/explore/explore_mission.hpp"

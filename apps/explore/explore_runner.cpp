@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <set>
 #include <utility>
 
 #include "apps/explore/run_lcm_log.hpp"
@@ -343,8 +345,38 @@ ExploreResult ExploreRun::result() const {
   r.map_free_m3 = static_cast<double>(counts.free_voxels) * res * res * res;
   const octomap::OcTree& tree = map.tree();
   double free_true = 0.0, free_all = 0.0;
+  // The walls at flight height: the mean height flown over each 5 m cell of the path, and the
+  // occupied voxels within 0.4 m of it in that cell or a neighbour (floors, ceilings and walls
+  // away from the flight stay out of the top view).
+  constexpr double kPathCellM = 5.0, kWallCellM = 0.4, kBandM = 0.4;
+  const auto cellOf = [](double v, double size) { return std::lround(std::floor(v / size)); };
+  std::map<std::pair<long, long>, std::pair<double, int>> path_z;
+  for (const ExploreRow& row : d.rows) {
+    if (row.on_floor) continue;
+    auto& [sum, n] =
+        path_z[{cellOf(row.p_true.x(), kPathCellM), cellOf(row.p_true.y(), kPathCellM)}];
+    sum += row.p_true.z();
+    ++n;
+  }
+  const auto atFlightHeight = [&](double x, double y, double z) {
+    const long cx = cellOf(x, kPathCellM), cy = cellOf(y, kPathCellM);
+    for (long i = cx - 1; i <= cx + 1; ++i) {
+      for (long j = cy - 1; j <= cy + 1; ++j) {
+        const auto it = path_z.find({i, j});
+        if (it != path_z.end() && std::abs(z - it->second.first / it->second.second) < kBandM)
+          return true;
+      }
+    }
+    return false;
+  };
+  std::set<std::pair<long, long>> wall_cells;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    if (tree.isNodeOccupied(*it)) continue;
+    if (tree.isNodeOccupied(*it)) {
+      if (atFlightHeight(it.getX(), it.getY(), it.getZ())) {
+        wall_cells.emplace(cellOf(it.getX(), kWallCellM), cellOf(it.getY(), kWallCellM));
+      }
+      continue;
+    }
     const double voxels = std::pow(it.getSize() / res, 3.0);
     const Eigen::Vector3d p_mission(it.getX(), it.getY(), it.getZ());
     const Eigen::Vector3d p_world = loop.missionOrigin() + loop.missionRotation() * p_mission;
@@ -352,6 +384,12 @@ ExploreResult ExploreRun::result() const {
     if (loop.world().isFree(p_world)) free_true += voxels;
   }
   r.map_free_true_fraction = free_all > 0.0 ? free_true / free_all : 0.0;
+  r.map_occupied_xy.reserve(wall_cells.size());
+  for (const auto& [cx, cy] : wall_cells) {
+    r.map_occupied_xy.emplace_back(
+        static_cast<float>((static_cast<double>(cx) + 0.5) * kWallCellM),
+        static_cast<float>((static_cast<double>(cy) + 0.5) * kWallCellM));
+  }
 
   r.path_length_m = d.path_length_m;
   r.max_distance_from_start_m = d.max_distance_m;

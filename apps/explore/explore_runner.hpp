@@ -71,6 +71,9 @@ struct ExploreResult {
   std::size_t map_free_voxels = 0, map_occupied_voxels = 0;
   double map_free_m3 = 0.0;
   double map_free_true_fraction = 0.0;
+  // Where the map has rock at flight height, seen from above (mission frame): one point per 0.4 m
+  // cell holding an occupied voxel within 0.4 m of the height flown nearby (for report.svg).
+  std::vector<Eigen::Vector2f> map_occupied_xy;
   // The flight (truth): its length, and the farthest it went from the start.
   double path_length_m = 0.0;
   double max_distance_from_start_m = 0.0;

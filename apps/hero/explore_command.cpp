@@ -82,7 +82,7 @@ int exploreCommand(const std::vector<std::string>& args) {
         result.max_distance_from_start_m, result.max_position_error_m);
     std::printf(
         "switches %d, re-init requests %d (%d from the tree); wrote "
-        "%s/{summary.json,state.csv,events.csv,map.bt,tree.btlog,run.lcmlog}\n",
+        "%s/{summary.json,state.csv,events.csv,report.svg,map.bt,tree.btlog,run.lcmlog}\n",
         result.switches, result.reinit_requests, result.tree_reinit_requests, out->c_str());
   }
   if (!result.tree_error.empty()) {

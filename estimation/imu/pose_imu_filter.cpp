@@ -53,6 +53,7 @@ std::size_t historyCapacity(const PoseImuFilterConfig& c) {
 PoseImuFilter::PoseImuFilter(const PoseImuFilterConfig& config)
     : config_(config), history_(historyCapacity(config)) {
   replay_.reserve(history_.capacity());
+  requirePositive(config.max_imu_gap_s, "max_imu_gap_s");
   if (!std::isfinite(config.max_pose_delay_s) || config.max_pose_delay_s < 0.0) {
     throw std::invalid_argument("PoseImuFilterConfig.max_pose_delay_s must be >= 0 and finite");
   }
@@ -167,6 +168,9 @@ bool PoseImuFilter::processImu(const ImuSample& sample) {
     return reject("IMU sample is not newer than the filter state (inputs must be in time order)");
   }
   rejection_ = {};
+  if (has_imu_ && toSeconds(sample.stamp_us - last_imu_us_) > config_.max_imu_gap_s) {
+    restartAfterImuGap();
+  }
   const double dt_imu_s = has_imu_ ? toSeconds(sample.stamp_us - last_imu_us_) : 0.0;
   if (!initialized_) {
     // Roll and pitch come from this average at the first pose; an exponential window forgets a
@@ -194,6 +198,13 @@ bool PoseImuFilter::processImu(const ImuSample& sample) {
     refreshOutput();
   }
   return true;
+}
+
+void PoseImuFilter::restartAfterImuGap() {
+  initialized_ = false;
+  has_imu_ = false;
+  history_.clear();
+  replay_.clear();
 }
 
 void PoseImuFilter::propagate(TimeUs stamp_us, const Eigen::Vector3d& gyro_rad_s,
@@ -248,6 +259,10 @@ bool PoseImuFilter::updatePose(TimeUs stamp_us, const Eigen::Vector3d& p_odom,
   const Matrix6d cov_sym = 0.5 * (cov + cov.transpose());
   if (cov_sym.llt().info() != Eigen::Success) {
     return reject("pose covariance is not positive definite");
+  }
+  if (has_imu_ && toSeconds(stamp_us - last_imu_us_) > config_.max_imu_gap_s) {
+    restartAfterImuGap();
+    return reject("no IMU sample within max_imu_gap_s before the pose: the filter restarts");
   }
   if (!has_imu_) return reject("pose before any IMU sample: roll and pitch are unknown");
   // A late pose (the odometry's latency) is fused at its own time: back to the state then, fuse,

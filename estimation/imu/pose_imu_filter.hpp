@@ -67,6 +67,11 @@ struct PoseImuFilterConfig {
   // back to its state at the IMU sample just before the pose, fuses it there, and replays the IMU
   // samples since. Older poses are refused. The history this needs is allocated at construction.
   double max_pose_delay_s = 0.3;
+  // An IMU that has been silent longer than this (> 0) leaves the state stale: nothing propagated
+  // it meanwhile, and holding the last reading over the gap would integrate it for seconds. The
+  // filter then starts again: not initialised, until a pose after the IMU's return initialises it
+  // (roll and pitch from the readings since the return); poses while the IMU is away are refused.
+  double max_imu_gap_s = 0.5;
 };
 
 class PoseImuFilter {
@@ -136,6 +141,8 @@ class PoseImuFilter {
   void inject(const Eigen::Matrix<double, 15, 1>& dx);
   void refreshOutput();
   bool reject(std::string_view reason);
+  // Forgets the state after an IMU gap (max_imu_gap_s): the next pose initialises it afresh.
+  void restartAfterImuGap();
 
   // Everything addImu and updatePose change, so the filter can go back to an earlier IMU sample.
   struct Snapshot {

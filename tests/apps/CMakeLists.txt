@@ -16,5 +16,5 @@ target_compile_definitions(test_fly PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DI
 # the recoveries are spent).
 hero_add_test(test_explore MODULE apps
   SOURCES test_explore_mission.cpp test_explore_runs.cpp test_explore_outputs.cpp
-  LIBS hero_explore hero_lcmtypes)
+  LIBS hero_explore hero_lcmtypes hero_bt_xml)
 target_compile_definitions(test_explore PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 // with a run-time error ending the run with that error instead of taking the program down.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <tinyxml2.h>
 #include <unistd.h>
 #include <hero_lcm/bt_event_t.hpp>
 #include <hero_lcm/hero_state_t.hpp>
@@ -15,6 +16,7 @@
 #include <string>
 
 #include "apps/explore/explore_mission.hpp"
+#include "apps/explore/explore_report.hpp"
 #include "apps/explore/explore_runner.hpp"
 #include "apps/explore/run_lcm_log.hpp"
 #include "apps/fly/fly_mission.hpp"
@@ -50,7 +52,9 @@ TEST(ExploreOutputs, TheLcmLogHoldsTheRunsBusOnTheStacksChannels) {
   {
     ExploreRun run(m, mineEntrance(), {dir / "tree.btlog", dir / "run.lcmlog"});
     run.advance(15'000'000);
-    written = run.result().lcm_messages;
+    const ExploreResult r = run.result();
+    written = r.lcm_messages;
+    writeExploreReport(m, r, dir.string());
   }  // closes both logs
   ASSERT_GT(written, 0u);
 
@@ -92,6 +96,27 @@ TEST(ExploreOutputs, TheLcmLogHoldsTheRunsBusOnTheStacksChannels) {
   EXPECT_THAT(bt_starts, ::testing::ElementsAre("WaitForQuality", "Takeoff", "ExploreGlobal"));
   // The Groot2 log is there too.
   EXPECT_GT(std::filesystem::file_size(dir / "tree.btlog"), 100u);
+
+  // report.svg: well-formed, the walls at flight height, the path in one piece per action run.
+  tinyxml2::XMLDocument svg;
+  ASSERT_EQ(svg.LoadFile((dir / "report.svg").string().c_str()), tinyxml2::XML_SUCCESS);
+  const tinyxml2::XMLElement* root = svg.RootElement();
+  ASSERT_NE(root, nullptr);
+  EXPECT_STREQ(root->Name(), "svg");
+  std::vector<std::string> path_actions;
+  int wall_dots = 0;
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e != nullptr;
+       e = e->NextSiblingElement()) {
+    if (std::string(e->Name()) == "polyline" && e->Attribute("class", "path")) {
+      path_actions.push_back(e->Attribute("data-action"));
+    }
+    if (std::string(e->Name()) == "g" && e->Attribute("id", "walls")) {
+      for (const tinyxml2::XMLElement* w = e->FirstChildElement(); w; w = w->NextSiblingElement())
+        ++wall_dots;
+    }
+  }
+  EXPECT_THAT(path_actions, ::testing::ElementsAre("WaitForQuality", "Takeoff", "ExploreGlobal"));
+  EXPECT_GT(wall_dots, 50);
   std::filesystem::remove_all(dir);
 }
 

@@ -202,6 +202,49 @@ TEST(PoseImuFilter, OdometryRestartMovesTheAnchorNotTheOutput) {
   EXPECT_EQ(filter.output().reanchor_count, 1u);
 }
 
+// The IMU stops for 3 s right after a hard acceleration while the odometry goes on: holding that
+// last reading over the gap would integrate it into metres per second. The filter refuses the
+// poses while the IMU is away and starts again once it is back.
+TEST(PoseImuFilter, AnImuGapRestartsTheFilterInsteadOfIntegratingTheLastReading) {
+  PoseImuFilter filter{PoseImuFilterConfig{}};
+  Scenario s;
+  drive(filter, s, 2.0, 2.0);
+  ASSERT_TRUE(filter.initialized());
+  ImuSample jolt = s.imu(2'005'000);
+  jolt.accel_m_s2.x() += 3.0;
+  ASSERT_TRUE(filter.addImu(jolt));
+  Eigen::Vector3d p;
+  Eigen::Quaterniond q;
+  int refused = 0;
+  for (TimeUs t = 2'050'000; t < 5'000'000; t += 50'000) {
+    s.pose(t, p, q);
+    if (t > 2'505'000) {
+      EXPECT_FALSE(filter.updatePose(t, p, q, poseCov(), 0)) << "at " << toSeconds(t) << " s";
+      ++refused;
+    } else {
+      filter.updatePose(t, p, q, poseCov(), 0);
+    }
+  }
+  EXPECT_GT(refused, 40);
+  EXPECT_FALSE(filter.initialized());
+  EXPECT_THAT(std::string(filter.rejectionReason()), ::testing::HasSubstr("IMU"));
+  // The IMU is back: the next pose initialises the filter where the odometry says.
+  for (TimeUs t = 5'000'000; t < 5'500'000; t += kImuPeriodUs) ASSERT_TRUE(filter.addImu(s.imu(t)));
+  EXPECT_FALSE(filter.initialized());
+  s.pose(5'500'000, p, q);
+  ASSERT_TRUE(filter.updatePose(5'500'000, p, q, poseCov(), 0)) << filter.rejectionReason();
+  for (TimeUs t = 5'500'000; t <= 6'000'000; t += kImuPeriodUs) {
+    ASSERT_TRUE(filter.addImu(s.imu(t)));
+    if (t % 50'000 == 0 && t > 5'500'000) {
+      s.pose(t, p, q);
+      ASSERT_TRUE(filter.updatePose(t, p, q, poseCov(), 0)) << filter.rejectionReason();
+    }
+  }
+  EXPECT_TRUE(filter.initialized());
+  EXPECT_LT(filter.output().p_world.norm(), 0.05);
+  EXPECT_LT(filter.output().v_world.norm(), 0.1);
+}
+
 TEST(PoseImuFilter, RejectsBadInputWithoutChangingState) {
   PoseImuFilter filter{PoseImuFilterConfig{}};
   Scenario s;
@@ -325,6 +368,14 @@ TEST(PoseImuFilter, ConfigErrorsNameTheField) {
   config = PoseImuFilterConfig{};
   config.noise.gyro_random_walk = std::numeric_limits<double>::infinity();
   EXPECT_THROW(PoseImuFilter{config}, std::invalid_argument);
+  config = PoseImuFilterConfig{};
+  config.max_imu_gap_s = 0.0;
+  try {
+    PoseImuFilter filter(config);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("max_imu_gap_s"));
+  }
 }
 
 }  // namespace
