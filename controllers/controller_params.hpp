@@ -80,7 +80,7 @@ struct AttitudeLandParams {
 // is reached, then hover * (1 - coast_deficit) (slightly below the weight, so the vehicle stays on
 // the floor once there), for max_height_m / descent_speed_m_s + settle_s, then spin down and off.
 struct OpenLoopLandParams {
-  double descent_speed_m_s = 0.3;
+  double descent_speed_m_s = 0.7;
   double descent_accel_m_s2 = 1.0;
   double coast_deficit = 0.005;
   double max_height_m = 3.0;  // the highest it is expected to start from

@@ -28,6 +28,9 @@ constexpr double kDefaultPoseSigmaM = 0.02;
 constexpr double kDefaultPoseSigmaRad = 0.01;
 // Filter output older than this is not used for velocity (it is dead reckoning by then).
 constexpr double kFilterFreshS = 0.5;
+// Longer than this with nothing tracking the motion, a stream selected again breaks the frame
+// (HeroState::frame_breaks); the same second the transform manager extrapolates at most.
+constexpr double kMaxUntrackedS = 1.0;
 // Weight of one consistency round in the agreement score (about 10 s of memory at 0.1 s rounds).
 constexpr double kAgreementGain = 0.01;
 
@@ -156,6 +159,12 @@ struct ResiliencyLogic::Impl {
         tm.lastAnchor() != TransformManager::Anchor::First) {
       ++state.reanchors;
     }
+    // A return after a time in which nothing tracked the motion: the anchor is a guess.
+    if (tm.lastAnchor() == TransformManager::Anchor::Predicted && tracked_us >= 0 &&
+        toSeconds(out.stamp_us - tracked_us) > kMaxUntrackedS) {
+      ++state.frame_breaks;
+    }
+    tracked_us = out.stamp_us;
     state.stamp_us = out.stamp_us;
     state.valid = true;
     state.p_world = out.p;
@@ -200,6 +209,9 @@ struct ResiliencyLogic::Impl {
   ConsistencyCheck consistency;
   ImuHealth imu_health;
   bool imu_ok = false;
+  // The last time the output's motion was tracked (a selected stream's output, or dead reckoning);
+  // -1 before the first output.
+  TimeUs tracked_us = -1;
   bool imu_seen = false;
   PoseImuFilter filter;
   bool inconsistent = false;
@@ -489,6 +501,7 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
         m.state.p_world = f.p_world;
       }
       m.state.stamp_us = stamp_us;
+      m.tracked_us = stamp_us;
       m.tm.follow(StampedPose{stamp_us, m.state.p_world, f.q_world_body}, v_world);
     }
   }

@@ -53,6 +53,7 @@ std::string summaryJson(const ExploreMission& mission, const ExploreResult& r) {
   j["max_distance_from_start_m"] = r.max_distance_from_start_m;
   j["max_position_error_m"] = r.max_position_error_m;
   j["switches"] = r.switches;
+  j["frame_breaks"] = r.frame_breaks;
   j["reinit_requests"] = r.reinit_requests;
   j["lcm_messages"] = r.lcm_messages;
   j["mobility"] = {{"scans_inserted", r.stack.scans_inserted},
@@ -62,6 +63,7 @@ std::string summaryJson(const ExploreMission& mission, const ExploreResult& r) {
                    {"rechecks", r.stack.rechecks},
                    {"decisions", r.stack.decisions},
                    {"unreachable_marked", r.stack.unreachable_marked},
+                   {"map_restarts", r.stack.map_restarts},
                    {"last_reason", r.stack.last_reason}};
   return j.dump(2) + "\n";
 }
@@ -73,16 +75,16 @@ void writeExploreReport(const ExploreMission& mission, const ExploreResult& r,
   fly::openForWriting(dir / "summary.json") << summaryJson(mission, r);
 
   std::ofstream csv = fly::openForWriting(dir / "state.csv");
-  csv << "t_s,x_true,y_true,z_true,x_est,y_est,z_est,est_valid,q_p,q_gpz,q_vxy,q_vz,q_att,"
-         "selected,best_service,action,dust,on_floor,control_mode\n";
+  csv << "t_s,x_true,y_true,z_true,x_est,y_est,z_est,yaw_true,yaw_est,est_valid,q_p,q_gpz,q_vxy,"
+         "q_vz,q_att,selected,best_service,action,dust,on_floor,control_mode\n";
   for (const ExploreRow& row : r.rows) {
     char line[384];
     std::snprintf(
         line, sizeof line,
-        "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%d,%d,%d,%s,%s,%s,%.3f,%d,%s\n", row.t_s,
-        row.p_true.x(), row.p_true.y(), row.p_true.z(), row.p_est.x(), row.p_est.y(), row.p_est.z(),
-        row.est_valid, row.quality.p, row.quality.gpz, row.quality.vxy, row.quality.vz,
-        row.quality.att,
+        "%.3f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%d,%d,%d,%s,%s,%s,%.3f,%d,%s\n",
+        row.t_s, row.p_true.x(), row.p_true.y(), row.p_true.z(), row.p_est.x(), row.p_est.y(),
+        row.p_est.z(), row.yaw_true_rad, row.yaw_est_rad, row.est_valid, row.quality.p,
+        row.quality.gpz, row.quality.vxy, row.quality.vz, row.quality.att,
         row.selected >= 0 ? r.stream_names.at(static_cast<std::size_t>(row.selected)).c_str() : "",
         row.best_service.c_str(), row.action.c_str(), row.dust_density, row.on_floor,
         row.control_mode);

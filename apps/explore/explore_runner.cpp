@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <set>
 #include <utility>
 
@@ -234,6 +235,9 @@ struct ExploreRun::Impl final : fly::SimClient {
     row.t_s = static_cast<double>(loop.now()) * 1e-6;
     row.p_true = loop.missionPosition();
     row.p_est = hero.p_world;
+    row.yaw_true_rad = std::remainder(loop.missionYaw(), 2.0 * std::numbers::pi);
+    const Eigen::Matrix3d R = hero.q_world_body.normalized().toRotationMatrix();
+    row.yaw_est_rad = std::atan2(R(1, 0), R(0, 0));
     row.est_valid = hero.valid;
     row.quality = hero.quality;
     row.selected = hero.selected;
@@ -395,6 +399,7 @@ ExploreResult ExploreRun::result() const {
   r.max_distance_from_start_m = d.max_distance_m;
   r.max_position_error_m = loop.maxPositionErrorM();
   r.switches = loop.switches();
+  r.frame_breaks = loop.estimate().frame_breaks;
   r.reinit_requests = loop.reinitRequests();
   r.stack = d.stack.stats();
   r.event_log = loop.eventLog();

@@ -30,6 +30,7 @@ namespace hero::explore {
 struct ExploreRow {
   double t_s = 0.0;
   Eigen::Vector3d p_true = Eigen::Vector3d::Zero(), p_est = Eigen::Vector3d::Zero();
+  double yaw_true_rad = 0.0, yaw_est_rad = 0.0;  // mission frame, (-pi, pi]
   bool est_valid = false;
   estimation::QualityVector quality;
   int selected = -1;
@@ -80,6 +81,9 @@ struct ExploreResult {
   double max_position_error_m = 0.0;  // estimate vs truth while HeRO called the position Good
   int switches = 0;
   int reinit_requests = 0;  // all of the resiliency logic's requests to streams
+  // Times HeRO's position lost its tie to the one before (HeroState::frame_breaks); the stack
+  // began a new map at each (stack.map_restarts).
+  std::uint32_t frame_breaks = 0;
   planners::MobilityStackStats stack;
   std::size_t lcm_messages = 0;  // written to the LCM log
   // events.csv rows: "t_s,kind,subject,from,to,\"reason\"" — the resiliency logic's events and

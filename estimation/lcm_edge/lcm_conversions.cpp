@@ -143,6 +143,7 @@ void toLcm(const HeroState& in, std::span<const std::string> stream_names,
   out.height_m = in.height_m;
   toLcm(in.quality, out.quality);
   out.selected = nameOf(in.selected);
+  out.frame_breaks = in.frame_breaks;
   // The generated encoder trusts num_streams to match the array, so both come from one size.
   out.streams.resize(in.streams.size());
   out.num_streams = static_cast<std::int32_t>(out.streams.size());
@@ -169,6 +170,7 @@ void fromLcm(const hero_lcm::hero_state_t& in, HeroState& out,
   out.alpha_body = vectorFrom(in.angular_acceleration_body);
   out.height_m = in.height_m;
   fromLcm(in.quality, out.quality);
+  out.frame_breaks = static_cast<std::uint32_t>(std::max<std::int64_t>(in.frame_breaks, 0));
   const std::size_t count =
       std::min(static_cast<std::size_t>(std::max(in.num_streams, 0)), in.streams.size());
   out.streams.resize(count);

@@ -16,7 +16,7 @@
 namespace hero::planners {
 
 struct OpenLoopLandingParams {
-  // The controller's default profile runs 12.3 s plus a 0.5 s spin-down.
+  // The controller's default profile runs 7.0 s plus a 0.5 s spin-down.
   double timeout_s = 20.0;  // > 0
 };
 

@@ -283,9 +283,28 @@ void MobilityStack::onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_
   corridor_.stamp_us = now_us;
 }
 
+void MobilityStack::startNewMap() {
+  map_ = maps::OccupancyMap(params_.map);
+  tracker_ = maps::FrontierTracker(params_.frontiers);
+  exploration_ = ExplorationPlanner(params_.exploration, GlobalPlanner(params_.global));
+  exploration_done_ = false;
+  home_.reset();
+  leg_ = Leg{};
+  Command& global = command(Service::Global);
+  if (global.kind != Kind::None && global.status == CommandStatus::Running && !global.stopped) {
+    finish(global, CommandStatus::Failed, "HeRO's position frame broke: the map was dropped");
+  }
+  ++stats_.map_restarts;
+  stats_.last_reason = "HeRO's position frame broke: a new map begins";
+}
+
 ControlSetpoint MobilityStack::step(TimeUs now_us, const estimation::HeroState& state,
                                     const controllers::ControllerStatus& controller) {
   landed_ = !controller.motors_armed && (controller.landed || !controller.airborne);
+  if (state.frame_breaks != frame_breaks_) {
+    frame_breaks_ = state.frame_breaks;
+    startNewMap();
+  }
 
   int flying = -1;
   for (int i = 0; i < 3; ++i) {
@@ -501,7 +520,10 @@ ControlSetpoint MobilityStack::stepExplore(Command& c, TimeUs now_us,
       return c.hold;
     }
     if (!home_) home_ = p;  // where the Global mission starts
-    if (!exploration_.started()) exploration_.start(home_ ? *home_ : p, now_us);
+    if (!exploration_.started()) {
+      if (!exploration_start_us_) exploration_start_us_ = now_us;
+      exploration_.start(*home_, *exploration_start_us_);
+    }
     if (exploration_done_) {
       finish(c, CommandStatus::Succeeded, "exploration already done");
       return c.hold;

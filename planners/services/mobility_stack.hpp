@@ -90,6 +90,7 @@ struct MobilityStackStats {
   std::size_t rechecks = 0;          // re-checks of a flown path against a fresh snapshot
   std::size_t decisions = 0;         // ExplorationPlanner::next calls
   std::size_t unreachable_marked = 0;  // targets given up
+  std::size_t map_restarts = 0;        // new maps begun after a break of HeRO's frame
   double last_plan_time_s = 0.0;       // wall time of the last navigator plan
   std::string last_reason;             // why the last command failed, or the last decision's reason
 };
@@ -117,7 +118,11 @@ class MobilityStack {
               const Eigen::Isometry3d& T_world_sensor, TimeUs now_us, bool position_good);
 
   // Advances the command that flies and returns its setpoint (Idle before any command).
-  // `controller`: the flight controller's status after its previous update.
+  // `controller`: the flight controller's status after its previous update. When
+  // state.frame_breaks has grown (HeRO's position lost its tie to the one the map was built in),
+  // the map, the frontiers, home and the exploration's targets are dropped and a new map begins:
+  // a running Global command fails, exploration starts again from the next Global command (its
+  // time budget still counted from the first start).
   controllers::ControlSetpoint step(TimeUs now_us, const estimation::HeroState& state,
                                     const controllers::ControllerStatus& controller);
 
@@ -236,6 +241,8 @@ class MobilityStack {
                                           const estimation::HeroState& state,
                                           const controllers::ControllerStatus& controller);
   void finish(Command& c, mobility::CommandStatus status, const std::string& reason);
+  // A new, empty map after a frame break (see step()).
+  void startNewMap();
 
   // A collision world over a fresh snapshot with the free bubble at p_world.
   std::unique_ptr<maps::CollisionWorld> world(const Eigen::Vector3d& p_world) const;
@@ -269,6 +276,9 @@ class MobilityStack {
   bool leg_home_ = false;
   Eigen::Vector3d leg_target_ = Eigen::Vector3d::Zero();
   bool exploration_done_ = false;
+  // The frame the map is built in (HeroState::frame_breaks), and when exploration first started.
+  std::uint32_t frame_breaks_ = 0;
+  std::optional<TimeUs> exploration_start_us_;
   bool landed_ = true;
   std::optional<Eigen::Vector3d> home_;
   MobilityStackStats stats_;

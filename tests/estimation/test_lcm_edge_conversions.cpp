@@ -163,6 +163,7 @@ HeroState twoStreamState() {
   s.height_m = 1.4;
   s.quality = {true, true, false, true, true};
   s.selected = 1;
+  s.frame_breaks = 3;
   s.streams.resize(2);
   s.streams[0] = {StreamState::Reinitializing, 2, false, 7};
   s.streams[1] = {StreamState::Healthy, 0, false, 0};
@@ -194,6 +195,7 @@ TEST(LcmConversions, HeroStateRoundTripsWithStreamNames) {
   EXPECT_EQ(out.height_m, in.height_m);
   EXPECT_EQ(out.quality, in.quality);
   EXPECT_EQ(out.selected, 1);
+  EXPECT_EQ(out.frame_breaks, 3u);
   ASSERT_EQ(out.streams.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(out.streams[i].state, in.streams[i].state);

@@ -54,10 +54,12 @@ struct Rig {
   // sees every state update() returns.
   void run(TimeUs end, const std::function<void(const HeroState&)>& observe = {}) {
     for (; t_us <= end; t_us += kImuPeriod) {
-      ImuSample imu;
-      imu.stamp_us = t_us;
-      imu.accel_m_s2 = Eigen::Vector3d(0, 0, kGravity) + accel_bias;
-      logic.addImu(imu);
+      if (imu_publishing) {
+        ImuSample imu;
+        imu.stamp_us = t_us;
+        imu.accel_m_s2 = Eigen::Vector3d(0, 0, kGravity) + accel_bias;
+        logic.addImu(imu);
+      }
       if (t_us >= kStreamsStartUs && t_us % kStreamPeriod == 0 && vio_publishing) {
         OdometrySample s;
         s.stamp_us = t_us;
@@ -108,6 +110,7 @@ struct Rig {
   int flow = -1;
   TimeUs t_us = 0;
   bool vio_publishing = true;
+  bool imu_publishing = true;
   std::uint32_t vio_reset_counter = 0;
   Eigen::Vector3d vio_origin = Eigen::Vector3d::Zero();
   Eigen::Vector3d flow_v_body = Eigen::Vector3d::Zero();
@@ -200,4 +203,36 @@ TEST(ResiliencyDeadReckoning, AStreamSelectedAgainAfterDeadReckoningContinuesWit
   EXPECT_GT(good_updates, 100);
   RecordProperty("max_offset_m", std::to_string(max_offset));
   EXPECT_LT(max_offset, 0.2);
+}
+
+// Nothing tracks the motion while the IMU and the only pose stream are both away: the position
+// when the stream is back is a guess, and HeRO says so (HeroState::frame_breaks), so a map built
+// before is not trusted with it. With dead reckoning on a velocity source bridging the loss, the
+// frame holds.
+TEST(ResiliencyDeadReckoning, AStreamBackAfterATimeWithNothingTrackingTheMotionBreaksTheFrame) {
+  Rig rig(/*with_flow=*/false, /*imu_rate_output=*/true);
+  rig.run(6'000'000);
+  ASSERT_TRUE(rig.logic.state().quality.p);
+  EXPECT_EQ(rig.logic.state().frame_breaks, 0u);
+  rig.vio_publishing = false;
+  rig.imu_publishing = false;
+  rig.run(9'000'000);
+  EXPECT_FALSE(rig.logic.state().quality.att);
+  rig.vio_publishing = true;
+  rig.imu_publishing = true;
+  rig.vio_reset_counter = 1;
+  rig.vio_origin = Eigen::Vector3d(-30.0, 12.0, 2.0);
+  rig.run(15'000'000);
+  ASSERT_TRUE(rig.logic.state().quality.p);
+  EXPECT_EQ(rig.logic.state().frame_breaks, 1u);
+
+  Rig bridged(/*with_flow=*/true, /*imu_rate_output=*/true);
+  ASSERT_NO_FATAL_FAILURE(bridged.loseVio(Eigen::Vector3d::Zero(), 3'000'000));
+  bridged.vio_publishing = true;
+  bridged.vio_reset_counter = 1;
+  bridged.vio_origin = Eigen::Vector3d(-30.0, 12.0, 2.0);
+  bridged.run(bridged.t_us + 6'000'000);
+  ASSERT_TRUE(bridged.logic.state().quality.p);
+  EXPECT_GE(bridged.logic.state().reanchors, 1u);
+  EXPECT_EQ(bridged.logic.state().frame_breaks, 0u);
 }

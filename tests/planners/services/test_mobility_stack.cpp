@@ -67,6 +67,7 @@ class Flight {
     s.v_body = s.q_world_body.conjugate() * v_world;
     s.height_m = p.z();  // the tunnel's floor is at z = 0
     s.quality = {position_good, true, true, true, attitude_good};
+    s.frame_breaks = frame_breaks;
     return s;
   }
 
@@ -137,6 +138,7 @@ class Flight {
   bool position_good = true;
   bool attitude_good = true;
   bool scanning = true;
+  std::uint32_t frame_breaks = 0;  // HeroState::frame_breaks the stand-in reports
   std::optional<test::Crate> crate;
   ControllerStatus controller;
   ControlSetpoint sp;
@@ -483,6 +485,37 @@ TEST(MobilityStack, TakeoffAndLandingsFollowTheControllerStatus) {
 
   EXPECT_THROW(f.stack.lander().takeoff(-1.0), std::invalid_argument);
   EXPECT_THROW(f.stack.lander().takeoff(std::nan("")), std::invalid_argument);
+}
+
+// HeRO's position lost its tie to the frame the map was built in (HeroState::frame_breaks grew):
+// the map, the frontiers and home go, a running navigation fails, and a new map begins.
+TEST(MobilityStack, AFrameBreakDropsTheMapAndHomeAndFailsTheRunningNavigation) {
+  Flight f(fastParams(), {2.0, 0.0, 1.4});
+  survey(f, 16.0);
+  const CommandId out = f.stack.global().navigateTo({12.0, 0.0, 1.4});
+  f.run(20, [] { return false; });
+  ASSERT_EQ(f.stack.global().status(out), CommandStatus::Running) << f.stack.stats().last_reason;
+  ASSERT_TRUE(f.stack.home().has_value());
+  ASSERT_GT(f.stack.map().counts().free_voxels, 0u);
+  ASSERT_FALSE(f.stack.path().empty());
+
+  f.frame_breaks = 1;
+  f.scanning = false;
+  f.tick();
+  EXPECT_EQ(f.stack.global().status(out), CommandStatus::Failed);
+  EXPECT_THAT(f.stack.stats().last_reason, HasSubstr("frame"));
+  EXPECT_EQ(f.stack.stats().map_restarts, 1u);
+  EXPECT_EQ(f.stack.map().counts().free_voxels, 0u);
+  EXPECT_EQ(f.stack.map().counts().occupied_voxels, 0u);
+  EXPECT_FALSE(f.stack.home().has_value());
+  EXPECT_TRUE(f.stack.path().empty());
+  EXPECT_FALSE(f.stack.global().explorationDone());
+
+  // The same count again is the same frame: nothing more is dropped; scans build the new map.
+  f.scanning = true;
+  f.run(5, [] { return false; });
+  EXPECT_EQ(f.stack.stats().map_restarts, 1u);
+  EXPECT_GT(f.stack.map().counts().free_voxels, 0u);
 }
 
 TEST(MobilityStack, ScansWithoutAGoodPositionAreNotMapped) {
