@@ -1,7 +1,9 @@
 #include "apps/hero/arguments.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace hero::app {
 
@@ -45,6 +47,40 @@ std::optional<double> Arguments::number(const std::string& flag) {
     return std::nullopt;
   }
   return v;
+}
+
+std::optional<RunArguments> runArguments(const std::string& command,
+                                         const std::vector<std::string>& args) {
+  const Arguments parsed(command, args, {"--out", "--seed"}, {"--quiet"});
+  if (!parsed.ok()) {
+    std::fprintf(stderr, "%s\n", parsed.error().c_str());
+    return std::nullopt;
+  }
+  const auto mission = parsed.positional();
+  const auto out = parsed.value("--out");
+  if (!mission || !out) {
+    std::fprintf(stderr, "usage: hero %s MISSION.yaml --out DIR [--seed N] [--quiet]\n",
+                 command.c_str());
+    return std::nullopt;
+  }
+  RunArguments r;
+  r.mission = *mission;
+  r.out = *out;
+  r.quiet = parsed.has("--quiet");
+  if (const auto seed = parsed.value("--seed")) {
+    std::size_t used = 0;
+    try {
+      r.seed = std::stoull(*seed, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != seed->size()) {
+      std::fprintf(stderr, "hero %s: --seed '%s' is not a whole number\n", command.c_str(),
+                   seed->c_str());
+      return std::nullopt;
+    }
+  }
+  return r;
 }
 
 }  // namespace hero::app

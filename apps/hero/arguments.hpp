@@ -1,6 +1,7 @@
 #pragma once
 // Command-line parsing shared by the `hero` subcommands: one positional input file, `--flag VALUE`
 // options and `--switch` flags, with the messages a user needs when something is wrong.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -31,5 +32,17 @@ class Arguments {
   std::map<std::string, std::string> values_;
   std::set<std::string> switches_;
 };
+
+// What the simulated-run commands (fly, explore) take: MISSION.yaml --out DIR [--seed N]
+// [--quiet].
+struct RunArguments {
+  std::string mission;
+  std::string out;
+  std::optional<std::uint64_t> seed;  // replaces the mission's
+  bool quiet = false;
+};
+// nullopt, after printing the problem (or the usage) on stderr, when the arguments are wrong.
+std::optional<RunArguments> runArguments(const std::string& command,
+                                         const std::vector<std::string>& args);
 
 }  // namespace hero::app

@@ -13,31 +13,16 @@
 namespace hero::app {
 
 int exploreCommand(const std::vector<std::string>& args) {
-  const Arguments parsed("explore", args, {"--out", "--seed"}, {"--quiet"});
-  if (!parsed.ok()) {
-    std::fprintf(stderr, "%s\n", parsed.error().c_str());
-    return 2;
-  }
-  const auto mission_path = parsed.positional();
-  const auto out = parsed.value("--out");
-  if (!mission_path || !out) {
-    std::fputs("usage: hero explore MISSION.yaml --out DIR [--seed N] [--quiet]\n", stderr);
-    return 2;
-  }
-  const bool quiet = parsed.has("--quiet");
-  explore::ExploreMission mission = explore::loadExploreMission(*mission_path);
-  if (const auto seed = parsed.value("--seed")) {
-    try {
-      mission.sim.seed = std::stoull(*seed);
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "hero explore: --seed '%s' is not a whole number\n", seed->c_str());
-      return 2;
-    }
-  }
+  const auto parsed = runArguments("explore", args);
+  if (!parsed) return 2;
+  const bool quiet = parsed->quiet;
+  const std::string& out = parsed->out;
+  explore::ExploreMission mission = explore::loadExploreMission(parsed->mission);
+  if (parsed->seed) mission.sim.seed = *parsed->seed;
   if (!quiet)
     std::fprintf(stderr, "hero explore: loading world %s\n", mission.sim.world_path.c_str());
   const sim::MineWorld world = sim::MineWorld::load(mission.sim.world_path);
-  const std::filesystem::path dir(*out);
+  const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
 
   // The only wall clock of a run: how long it took, for the user.
@@ -58,7 +43,7 @@ int exploreCommand(const std::vector<std::string>& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!quiet) std::fputs("\n", stderr);
   const explore::ExploreResult result = run.result();
-  explore::writeExploreReport(mission, result, *out);
+  explore::writeExploreReport(mission, result, out);
   run.saveMap((dir / "map.bt").string());
 
   if (!quiet) {
@@ -83,7 +68,7 @@ int exploreCommand(const std::vector<std::string>& args) {
     std::printf(
         "switches %d, re-init requests %d (%d from the tree); wrote "
         "%s/{summary.json,state.csv,events.csv,report.svg,map.bt,tree.btlog,run.lcmlog}\n",
-        result.switches, result.reinit_requests, result.tree_reinit_requests, out->c_str());
+        result.switches, result.reinit_requests, result.tree_reinit_requests, out.c_str());
   }
   if (!result.tree_error.empty()) {
     std::fprintf(stderr, "hero explore: the tree stopped with an error: %s\n",

@@ -10,27 +10,12 @@
 namespace hero::app {
 
 int flyCommand(const std::vector<std::string>& args) {
-  const Arguments parsed("fly", args, {"--out", "--seed"}, {"--quiet"});
-  if (!parsed.ok()) {
-    std::fprintf(stderr, "%s\n", parsed.error().c_str());
-    return 2;
-  }
-  const auto mission_path = parsed.positional();
-  const auto out = parsed.value("--out");
-  if (!mission_path || !out) {
-    std::fputs("usage: hero fly MISSION.yaml --out DIR [--seed N] [--quiet]\n", stderr);
-    return 2;
-  }
-  const bool quiet = parsed.has("--quiet");
-  fly::FlyMission mission = fly::loadFlyMission(*mission_path);
-  if (const auto seed = parsed.value("--seed")) {
-    try {
-      mission.seed = std::stoull(*seed);
-    } catch (const std::exception&) {
-      std::fprintf(stderr, "hero fly: --seed '%s' is not a whole number\n", seed->c_str());
-      return 2;
-    }
-  }
+  const auto parsed = runArguments("fly", args);
+  if (!parsed) return 2;
+  const bool quiet = parsed->quiet;
+  const std::string& out = parsed->out;
+  fly::FlyMission mission = fly::loadFlyMission(parsed->mission);
+  if (parsed->seed) mission.seed = *parsed->seed;
   if (!quiet) std::fprintf(stderr, "hero fly: loading world %s\n", mission.world_path.c_str());
   const sim::MineWorld world = sim::MineWorld::load(mission.world_path);
 
@@ -47,7 +32,7 @@ int flyCommand(const std::vector<std::string>& args) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!quiet) std::fputs("\n", stderr);
   const fly::FlyResult result = run.result();
-  fly::writeFlyReport(mission, result, *out);
+  fly::writeFlyReport(mission, result, out);
 
   if (!quiet) {
     std::printf("%s: %.1f s simulated in %.2f s (%.0fx real time)\n", mission.name.c_str(),
@@ -67,7 +52,7 @@ int flyCommand(const std::vector<std::string>& args) {
                     : "none",
                 result.max_position_error_m);
     std::printf("switches %d, re-init requests %d; wrote %s/{summary.json,state.csv,events.csv}\n",
-                result.switches, result.reinit_requests, out->c_str());
+                result.switches, result.reinit_requests, out.c_str());
   }
   return result.crashed ? 1 : 0;
 }

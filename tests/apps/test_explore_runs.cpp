@@ -46,15 +46,20 @@ double lastTouchdownFromStart(const ExploreMission& m, const ExploreResult& r) {
   return std::hypot(t.p_world.x() - m.sim.start_x_m, t.p_world.y() - m.sim.start_y_m);
 }
 
+// The run of `m` to its end, checked to have ended on the floor without a crash.
+ExploreResult flownWithoutACrash(const ExploreMission& m) {
+  ExploreRun run(m, mineEntrance());
+  run.runToEnd();
+  ExploreResult r = run.result();
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.landed);
+  return r;
+}
+
 // Clean air: explore until the budget says home, fly home, land there; the tree ends in SUCCESS.
 TEST(ExploreCalm, ExploresTheAditFliesHomeAndLandsThere) {
   const ExploreMission m = loadExploreMission(kDir + "/mine_entrance_calm.yaml");
-  ExploreRun run(m, mineEntrance());
-  run.runToEnd();
-  const ExploreResult r = run.result();
-
-  EXPECT_FALSE(r.crashed);
-  EXPECT_TRUE(r.landed);
+  const ExploreResult r = flownWithoutACrash(m);
   EXPECT_EQ(r.tree_status, "SUCCESS");
   EXPECT_EQ(r.takeoffs, 1);
   EXPECT_EQ(r.recoveries, 0);
@@ -142,13 +147,8 @@ TEST(ExploreRepeatedDust, RetriesAreBoundedAndTheTreeLandsForGood) {
     text += "    - {name: blast" + std::to_string(k) + ", start_s: " + std::to_string(30 + 45 * k) +
             ", rise_s: 2, hold_s: 10, settle_s: 4, peak_density: 0.6}\n";
   }
-  const ExploreMission m = parseExploreMission(text, kDir + "/repeated_dust.yaml");
-  ExploreRun run(m, mineEntrance());
-  run.runToEnd();
-  const ExploreResult r = run.result();
-
-  EXPECT_FALSE(r.crashed);
-  EXPECT_TRUE(r.landed);
+  const ExploreResult r =
+      flownWithoutACrash(parseExploreMission(text, kDir + "/repeated_dust.yaml"));
   EXPECT_EQ(r.tree_status, "FAILURE");
   EXPECT_EQ(r.recoveries, 3);
   EXPECT_EQ(r.takeoffs, 4);

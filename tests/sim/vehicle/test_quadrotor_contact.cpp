@@ -174,14 +174,21 @@ bool inTunnel(const Eigen::Vector3d& p) {
   return p.z() > 0.0 && p.z() < 1.2;
 }
 
-TEST(QuadrotorContact, LandingOnARockFloorIsNotACrash) {
-  const QuadrotorParams params;
-  const Quadrotor quad(params, VehicleWorld{flatFloor(0.0), inTunnel});
+// From 0.6 m above the origin, 0.8 of the weight for 200 ticks (or until a crash): down onto the
+// floor below.
+QuadrotorState descendOntoTheFloor(const Quadrotor& quad, const QuadrotorParams& params) {
   QuadrotorState s;
   s.p_world = {0, 0, 0.6};
   const MotorCommand descend{
       Eigen::Vector4d::Constant(speedForThrust(params, 0.8 * weight(params)))};
-  for (int i = 0; i < 200; ++i) s = quad.step(s, descend, kTickUs);
+  for (int i = 0; i < 200 && !s.crash; ++i) s = quad.step(s, descend, kTickUs);
+  return s;
+}
+
+TEST(QuadrotorContact, LandingOnARockFloorIsNotACrash) {
+  const QuadrotorParams params;
+  const Quadrotor quad(params, VehicleWorld{flatFloor(0.0), inTunnel});
+  const QuadrotorState s = descendOntoTheFloor(quad, params);
   EXPECT_FALSE(s.crash.has_value());
   ASSERT_TRUE(s.last_touchdown.has_value());
   EXPECT_TRUE(s.landed);
@@ -193,21 +200,15 @@ TEST(QuadrotorContact, LandingBesideAFloorStepIsNotACrash) {
   const QuadrotorParams params;
   const auto floor = [](double x, double) { return x > 0.1 ? 0.15 : 0.0; };
   const auto free = [&](const Eigen::Vector3d& p) { return p.z() > floor(p.x(), p.y()); };
-  const Quadrotor quad(params, VehicleWorld{floor, free});
-  QuadrotorState s;
-  s.p_world = {0, 0, 0.6};
-  const MotorCommand descend{
-      Eigen::Vector4d::Constant(speedForThrust(params, 0.8 * weight(params)))};
-  for (int i = 0; i < 200; ++i) s = quad.step(s, descend, kTickUs);
+  const QuadrotorState s =
+      descendOntoTheFloor(Quadrotor(params, VehicleWorld{floor, free}), params);
   EXPECT_FALSE(s.crash.has_value());
   ASSERT_TRUE(s.last_touchdown.has_value());
   EXPECT_NEAR(s.p_world.z(), params.ground_clearance_m, 1e-9);
   // The same step with rock above the floor (a boulder on it) is a crash.
-  const auto boulder = [&](const Eigen::Vector3d& p) { return p.z() > 0.0 && p.x() < 0.1; };
-  const Quadrotor blocked(params, VehicleWorld{[](double, double) { return 0.0; }, boulder});
-  QuadrotorState b;
-  b.p_world = {0, 0, 0.6};
-  for (int i = 0; i < 200 && !b.crash; ++i) b = blocked.step(b, descend, kTickUs);
+  const auto boulder = [](const Eigen::Vector3d& p) { return p.z() > 0.0 && p.x() < 0.1; };
+  const QuadrotorState b = descendOntoTheFloor(
+      Quadrotor(params, VehicleWorld{[](double, double) { return 0.0; }, boulder}), params);
   EXPECT_TRUE(b.crash.has_value());
 }
 
