@@ -106,6 +106,8 @@ void validate(const MobilityStackParams& p) {
           "in [0, 60]", p.wall_follow_grace_s);
   require(p.takeoff_climb_rate_m_s > 0.0 && p.takeoff_climb_rate_m_s <= 5.0,
           "takeoff_climb_rate_m_s", "in (0, 5]", p.takeoff_climb_rate_m_s);
+  require(p.max_takeoff_tilt_rad > 0.0 && p.max_takeoff_tilt_rad <= std::numbers::pi / 2.0,
+          "max_takeoff_tilt_rad", "in (0, pi/2]", p.max_takeoff_tilt_rad);
 }
 
 MobilityStack::MobilityStack(const MobilityStackParams& params)
@@ -651,6 +653,17 @@ ControlSetpoint MobilityStack::stepLander(Command& c, TimeUs now_us,
         c.takeoff_position = positionGood(state);
         c.goal = state.p_world;
         c.hold.yaw_rad = yawOf(state);
+        // The body's z axis against the vertical, while still on the floor.
+        const double up = (state.q_world_body.normalized() * Eigen::Vector3d::UnitZ()).z();
+        const double tilt_rad = std::acos(std::clamp(up, -1.0, 1.0));
+        if (landed_ && state.valid && state.quality.att &&
+            tilt_rad > params_.max_takeoff_tilt_rad) {
+          c.hold = ControlSetpoint{};  // motors stay off
+          finish(c, CommandStatus::Failed,
+                 "the vehicle lies tilted " + std::to_string(tilt_rad * 180.0 / std::numbers::pi) +
+                     " deg on the floor: no take-off");
+          return c.hold;
+        }
       }
       if (c.takeoff_position && !positionGood(state)) c.takeoff_position = false;  // stay level
       ControlSetpoint sp;

@@ -75,6 +75,9 @@ struct MobilityStackParams {
   double wall_follow_grace_s = 2.0;
   // Takeoff climb rate, (0, 5] m/s.
   double takeoff_climb_rate_m_s = 0.5;
+  // A take-off from the floor is refused (Failed) when the vehicle lies tilted more than this,
+  // (0, pi/2] rad: after a hard landing on its side, spinning up skids it along the floor.
+  double max_takeoff_tilt_rad = 0.35;
 };
 
 // Throws std::invalid_argument naming the field and the expected range (the nested structs by

@@ -63,7 +63,8 @@ class Flight {
     s.stamp_us = now_us;
     s.valid = true;
     s.p_world = p;
-    s.q_world_body = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()));
+    s.q_world_body = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(roll, Vector3d::UnitX()));
     s.v_body = s.q_world_body.conjugate() * v_world;
     s.height_m = p.z();  // the tunnel's floor is at z = 0
     s.quality = {position_good, true, true, true, attitude_good};
@@ -133,6 +134,7 @@ class Flight {
   test::ScanRig rig;
   Vector3d p;
   double yaw = 0.0;
+  double roll = 0.0;  // the stand-in's attitude is level unless this is set
   Vector3d v_world = Vector3d::Zero();
   TimeUs now_us = 1'000'000;
   bool position_good = true;
@@ -518,6 +520,27 @@ TEST(MobilityStack, AFrameBreakDropsTheMapAndHomeAndFailsTheRunningNavigation) {
   EXPECT_GT(f.stack.map().counts().free_voxels, 0u);
 }
 
+// On its side after a hard landing: spinning up would skid it along the floor, not lift it.
+TEST(MobilityStack, ATakeoffFromAVehicleLyingTiltedIsRefused) {
+  Flight f(fastParams(), {5.0, 0.0, 0.1});
+  f.controller.motors_armed = false;
+  f.controller.airborne = false;
+  f.controller.landed = true;
+  f.scanning = false;
+  f.roll = 1.4;  // 80 deg
+  f.tick();      // the stack learns it is on the floor
+  const CommandId tilted = f.stack.lander().takeoff(1.5);
+  const ControlSetpoint sp = f.tick();
+  EXPECT_EQ(f.stack.lander().status(tilted), CommandStatus::Failed);
+  EXPECT_THAT(f.stack.stats().last_reason, HasSubstr("tilted"));
+  EXPECT_EQ(sp.mode, ControlMode::Idle);
+  // Level (within max_takeoff_tilt_rad, 20 deg) it goes.
+  f.roll = 0.2;
+  const CommandId level = f.stack.lander().takeoff(1.5);
+  EXPECT_EQ(f.tick().mode, ControlMode::Takeoff);
+  EXPECT_EQ(f.stack.lander().status(level), CommandStatus::Running);
+}
+
 TEST(MobilityStack, ScansWithoutAGoodPositionAreNotMapped) {
   Flight f(fastParams(), {5.0, 0.0, 1.4});
   f.position_good = false;
@@ -554,6 +577,14 @@ TEST(MobilityStack, InvalidParametersAreRejectedByName) {
   p = MobilityStackParams{};
   p.global.time_budget_s = 0.0;
   EXPECT_THROW(MobilityStack{p}, std::invalid_argument);
+  p = MobilityStackParams{};
+  p.max_takeoff_tilt_rad = 2.0;
+  try {
+    MobilityStack s(p);
+    FAIL() << "accepted max_takeoff_tilt_rad = 2";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("max_takeoff_tilt_rad"));
+  }
 }
 
 }  // namespace
