@@ -1,15 +1,11 @@
 #include "estimation/consensus_anchors.hpp"
+#include "estimation/imu/so3.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace hero::estimation {
 namespace {
-
-double yawOf(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
 
 double wrap(double a) {
   return std::atan2(std::sin(a), std::cos(a));
@@ -47,8 +43,8 @@ bool ConsensusAnchors::join(int i, const PoseHistory& stream, const PoseHistory&
   const StampedPose src = stream.at(t)->pose;
   const StampedPose out = output.at(t)->pose;
   const auto k = static_cast<std::size_t>(i);
-  q_out_src_[k] = Eigen::Quaterniond(
-      Eigen::AngleAxisd(wrap(yawOf(out.q) - yawOf(src.q)), Eigen::Vector3d::UnitZ()));
+  q_out_src_[k] = Eigen::Quaterniond(Eigen::AngleAxisd(
+      wrap(so3::headingOf(out.q) - so3::headingOf(src.q)), Eigen::Vector3d::UnitZ()));
   p_out_src_[k] = out.p - q_out_src_[k] * src.p;
   joined_[k] = true;
   return true;
@@ -67,7 +63,7 @@ bool ConsensusAnchors::residual(std::span<const PoseHistory* const> streams,
     scratch_x_[n] = r.x();
     scratch_y_[n] = r.y();
     scratch_z_[n] = r.z();
-    scratch_yaw_[n] = wrap(yawOf(q_out_src_[k] * src.q) - yawOf(out.q));
+    scratch_yaw_[n] = wrap(so3::headingOf(q_out_src_[k] * src.q) - so3::headingOf(out.q));
     ++n;
   }
   if (n < std::max<std::size_t>(min_jurors, 1)) return false;

@@ -208,8 +208,9 @@ std::string reportSvg(const ExploreMission& mission, const ExploreResult& r) {
     svg << "<text x=\"" << num(kMargin) << "\" y=\"" << num(lane(k) + 17) << "\">" << names[k]
         << "</text>\n";
   }
-  std::set<std::string> services_drawn;
-  const auto bars = [&](int k, auto key, auto colour, std::set<std::string>& drawn) {
+  // One lane of bars, a bar per run of equal values; returns the values drawn.
+  const auto bars = [&](int k, auto key, auto colour) {
+    std::set<std::string> drawn;
     for (const auto& [first, last] : runsOf(r.rows, key)) {
       const std::string value = key(r.rows[first]);
       if (value.empty()) continue;
@@ -221,12 +222,12 @@ std::string reportSvg(const ExploreMission& mission, const ExploreResult& r) {
           << colour(value) << "\"><title>" << escaped(value) << " " << num(r.rows[first].t_s) << "-"
           << num(r.rows[last].t_s) << " s</title></rect>\n";
     }
+    return drawn;
   };
+  const std::set<std::string> services_drawn = bars(
+      0, [](const ExploreRow& row) { return row.best_service; }, serviceColour);
   bars(
-      0, [](const ExploreRow& row) { return row.best_service; }, serviceColour, services_drawn);
-  std::set<std::string> unused;
-  bars(
-      1, [](const ExploreRow& row) { return row.action; }, actionColour, unused);
+      1, [](const ExploreRow& row) { return row.action; }, actionColour);
   svg << "<polyline id=\"dust\" fill=\"none\" stroke=\"#8c564b\" points=\"";
   for (std::size_t i = 0; i < r.rows.size(); i += 5) {
     svg << num(tx(r.rows[i].t_s)) << "," << num(lane(2) + kLane * (1.0 - r.rows[i].dust_density))

@@ -12,6 +12,7 @@
 
 #include "apps/explore/run_lcm_log.hpp"
 #include "apps/fly/sim_loop.hpp"
+#include "estimation/imu/so3.hpp"
 #include "executive/bt/clock.hpp"
 #include "executive/bt/observers/btlog_writer.hpp"
 #include "executive/bt/script/enum_registry.hpp"
@@ -236,8 +237,7 @@ struct ExploreRun::Impl final : fly::SimClient {
     row.p_true = loop.missionPosition();
     row.p_est = hero.p_world;
     row.yaw_true_rad = std::remainder(loop.missionYaw(), 2.0 * std::numbers::pi);
-    const Eigen::Matrix3d R = hero.q_world_body.normalized().toRotationMatrix();
-    row.yaw_est_rad = std::atan2(R(1, 0), R(0, 0));
+    row.yaw_est_rad = estimation::so3::headingOf(hero.q_world_body);
     row.est_valid = hero.valid;
     row.quality = hero.quality;
     row.selected = hero.selected;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "apps/fly/sim_loop.hpp"
+#include "estimation/imu/so3.hpp"
 #include "planners/local/corridor_estimator.hpp"
 #include "planners/local/wall_follower.hpp"
 #include "sim/sensors/lidar_cloud.hpp"
@@ -18,11 +19,6 @@ constexpr TimeUs kSettleUs = 1'000'000;     // segment errors are counted after 
 constexpr TimeUs kInitWaitUs = 15'000'000;  // longest wait for a valid estimate before take-off
 constexpr TimeUs kStoppedUs = 1'000'000;    // a wall_follow stopped this long at an obstacle ends
 constexpr double kStoppedSpeed_m_s = 0.1;   // "stopped": estimated horizontal speed below this
-
-double yawOf(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
-}
 
 Eigen::Matrix3d yawRotation(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -131,7 +127,7 @@ struct FlyRun::Impl final : SimClient {
   // The true lateral offset from the nearest tunnel centre line, + left of where the vehicle faces.
   CentreLineOffset trueOffset() const {
     CentreLineOffset c = nearestCentreLine(world.description(), loop.truth().p_world);
-    const double yaw = yawOf(loop.truth().q_world_body);
+    const double yaw = estimation::so3::headingOf(loop.truth().q_world_body);
     if (c.direction.dot(Eigen::Vector2d(std::cos(yaw), std::sin(yaw))) < 0.0) {
       c.offset_m = -c.offset_m;
       c.direction = -c.direction;
@@ -169,7 +165,7 @@ struct FlyRun::Impl final : SimClient {
     travelled_m = 0.0;
     stopped_since_us = -1;
     const Eigen::Vector3d p_est = hero.valid ? hero.p_world : Eigen::Vector3d::Zero();
-    const double yaw_est = hero.valid ? yawOf(hero.q_world_body) : 0.0;
+    const double yaw_est = hero.valid ? estimation::so3::headingOf(hero.q_world_body) : 0.0;
     ref_yaw = s.yaw_rad.value_or(yaw_est);
     switch (s.type) {
       case SegmentType::Takeoff:
@@ -403,7 +399,7 @@ struct FlyRun::Impl final : SimClient {
     row.est_valid = hero.valid;
     row.p_est = hero.p_world;
     row.v_est = hero.q_world_body * hero.v_body;
-    row.yaw_est_rad = yawOf(hero.q_world_body);
+    row.yaw_est_rad = estimation::so3::headingOf(hero.q_world_body);
     row.height_est_m = hero.height_m;
     row.quality = hero.quality;
     row.selected = hero.selected;

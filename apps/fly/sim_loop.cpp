@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "controllers/flight_controller.hpp"
+#include "estimation/imu/so3.hpp"
 #include "estimation/resiliency_logic.hpp"
 #include "sim/environment/environment.hpp"
 #include "sim/odometry/emulated_stream.hpp"
@@ -13,11 +14,6 @@
 
 namespace hero::fly {
 namespace {
-
-double yawOf(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
-}
 
 controllers::ControllerParams controllerParamsOf(const FlyMission& m) {
   controllers::ControllerParams p = m.controller;
@@ -278,7 +274,7 @@ Eigen::Vector3d SimLoop::missionVelocity() const {
   return impl_->R0.transpose() * impl_->state.v_world;
 }
 double SimLoop::missionYaw() const {
-  return yawOf(impl_->state.q_world_body) - impl_->m.start_yaw_rad;
+  return estimation::so3::headingOf(impl_->state.q_world_body) - impl_->m.start_yaw_rad;
 }
 double SimLoop::heightAboveFloor() const {
   return impl_->heightAboveFloor();

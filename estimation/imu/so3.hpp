@@ -41,6 +41,13 @@ inline double closestYaw(const Eigen::Matrix3d& m) {
   return std::atan2(m(1, 0) - m(0, 1), m(0, 0) + m(1, 1));
 }
 
+// The heading (rad, about world z) of the body x axis: where the vehicle points, as controllers
+// and planners mean yaw. Not closestYaw's angle (they differ once the body is tilted).
+inline double headingOf(const Eigen::Quaterniond& q_world_body) {
+  const Eigen::Vector3d x = q_world_body.normalized() * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
 inline Eigen::Quaterniond yawRotation(double yaw_rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
 }

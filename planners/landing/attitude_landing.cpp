@@ -1,4 +1,5 @@
 #include "planners/landing/attitude_landing.hpp"
+#include "estimation/imu/so3.hpp"
 
 #include <Eigen/Geometry>
 
@@ -121,9 +122,8 @@ controllers::ControlSetpoint AttitudeLanding::step(
     // part is damped (the AttitudeLand mode's horizontal acceleration, heading frame).
     sp.mode = controllers::ControlMode::AttitudeLand;
     if (std::isfinite(goodHorizontalSpeed(state)) && params_.damping_per_s > 0.0) {
-      const Eigen::Matrix3d R = state.q_world_body.normalized().toRotationMatrix();
-      const double yaw = std::atan2(R(1, 0), R(0, 0));
-      const Eigen::Vector3d v_world = R * state.v_body;
+      const double yaw = estimation::so3::headingOf(state.q_world_body);
+      const Eigen::Vector3d v_world = state.q_world_body.normalized() * state.v_body;
       const Eigen::Vector2d v_heading =
           Eigen::Rotation2Dd(-yaw) * Eigen::Vector2d(v_world.x(), v_world.y());
       Eigen::Vector2d a = -params_.damping_per_s * v_heading;

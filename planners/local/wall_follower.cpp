@@ -1,4 +1,5 @@
 #include "planners/local/wall_follower.hpp"
+#include "estimation/imu/so3.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,11 +24,6 @@ bool positive(double v) {
 
 double toward(double from, double to, double max_step) {
   return from + std::clamp(to - from, -max_step, max_step);
-}
-
-double yawOf(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
 }
 
 }  // namespace
@@ -122,8 +118,8 @@ LocalCommand WallFollower::update(const CorridorEstimate& corridor,
                                                     : corridor.right_found;
   if (fresh && attitude_ok && wall_seen) {
     // The axis now: the scan's, turned back by the heading change since (relative yaw only).
-    const double turned =
-        std::remainder(yawOf(state.q_world_body) - corridor.yaw_rad, 2.0 * std::numbers::pi);
+    const double turned = std::remainder(
+        estimation::so3::headingOf(state.q_world_body) - corridor.yaw_rad, 2.0 * std::numbers::pi);
     const double axis = std::remainder(corridor.axis_rad - turned, 2.0 * std::numbers::pi);
     cmd.axis_rad = axis;
     cmd.free_ahead_m = corridor.free_ahead_m;

@@ -1,4 +1,5 @@
 #include "planners/services/mobility_stack.hpp"
+#include "estimation/imu/so3.hpp"
 
 #include <octomap/OcTree.h>
 
@@ -36,8 +37,7 @@ double wrapAngle(double a) {
 // The estimate's heading (world z), 0 when the attitude is unusable.
 double yawOf(const estimation::HeroState& s) {
   if (!s.q_world_body.coeffs().allFinite() || s.q_world_body.norm() < 1e-6) return 0.0;
-  const Eigen::Vector3d x = s.q_world_body.normalized() * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
+  return estimation::so3::headingOf(s.q_world_body);
 }
 
 bool positionGood(const estimation::HeroState& s) {

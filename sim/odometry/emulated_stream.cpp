@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "estimation/imu/so3.hpp"
 #include "sim/odometry/emulated_spec_check.hpp"
 
 namespace hero::sim {
@@ -17,11 +18,6 @@ double ramp(double value, double min, double full) {
   if (full <= 0.0) return 1.0;
   if (full <= min) return value >= full ? 1.0 : 0.0;
   return std::clamp((value - min) / (full - min), 0.0, 1.0);
-}
-
-double yawOf(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
 }
 
 // Share of the tracked features that are inliers in a healthy VIO (RANSAC on the stereo matches).
@@ -113,8 +109,8 @@ void EmulatedStream::initialise(const EmulatedTruth& truth) {
   if (initialised_once_) ++reset_counter_;
   initialised_once_ = true;
   status_ = EmulatedStatus::Tracking;
-  q_frame_world_ =
-      Eigen::Quaterniond(Eigen::AngleAxisd(-yawOf(truth.q_world_body), Eigen::Vector3d::UnitZ()));
+  q_frame_world_ = Eigen::Quaterniond(
+      Eigen::AngleAxisd(-estimation::so3::headingOf(truth.q_world_body), Eigen::Vector3d::UnitZ()));
   p_est_.setZero();
   p_true_prev_ = truth.p_world;
   prev_us_ = truth.stamp_us;

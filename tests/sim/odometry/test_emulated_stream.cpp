@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "estimation/imu/so3.hpp"
 #include "tests/sim/odometry/flight.hpp"
 
 using namespace hero::sim;
@@ -14,11 +15,6 @@ using test::Published;
 using test::Trajectory;
 
 namespace {
-
-double yawOf(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
 
 Trajectory resting(const Eigen::Vector3d& p = Eigen::Vector3d::Zero(), double yaw = 0.0) {
   return Trajectory({{0.0, p, yaw, true}});
@@ -60,7 +56,8 @@ TEST(EmulatedStream, InitialisesOnTheGroundAtItsOwnOrigin) {
     ASSERT_FALSE(samples.empty());
     const OdometrySample& first = samples.front().sample;
     EXPECT_NEAR(first.p_world.norm(), 0.0, 0.02) << "origin where it initialised";
-    EXPECT_NEAR(yawOf(first.q_world_body), 0.0, 0.01) << "x along the heading at init";
+    EXPECT_NEAR(hero::estimation::so3::headingOf(first.q_world_body), 0.0, 0.01)
+        << "x along the heading at init";
     EXPECT_EQ(first.reset_counter, 0u);
     EXPECT_EQ(first.fields, hero::estimation::kPosition | hero::estimation::kAttitude |
                                 hero::estimation::kBodyVelocity | hero::estimation::kAngularRate);
@@ -71,7 +68,7 @@ TEST(EmulatedStream, InitialisesOnTheGroundAtItsOwnOrigin) {
     EXPECT_NEAR(last.p_world.x(), 10 * std::cos(yaw), 0.3);
     EXPECT_NEAR(last.p_world.y(), -10 * std::sin(yaw), 0.3);
     EXPECT_NEAR(last.p_world.z(), 1.5, 0.2);
-    EXPECT_NEAR(yawOf(last.q_world_body), 0.0, 0.05);
+    EXPECT_NEAR(hero::estimation::so3::headingOf(last.q_world_body), 0.0, 0.05);
     EXPECT_EQ(f.streams[i].status(), EmulatedStatus::Tracking);
   }
   EXPECT_NEAR(f.of(0).front().sample.metrics.tracked_features, 150, 25);
@@ -169,7 +166,7 @@ TEST(EmulatedStream, ReinitRestartsAHealthyStreamAtANewOrigin) {
   EXPECT_EQ(f.streams[0].resetCounter(), 1u);
   EXPECT_EQ(after.front().sample.reset_counter, 1u);
   EXPECT_NEAR(after.front().sample.p_world.norm(), 0.0, 0.02);
-  EXPECT_NEAR(yawOf(after.front().sample.q_world_body), 0.0, 0.01);
+  EXPECT_NEAR(hero::estimation::so3::headingOf(after.front().sample.q_world_body), 0.0, 0.01);
 }
 
 TEST(EmulatedStream, LioDegradesOnlyInHeavyDust) {
@@ -315,7 +312,7 @@ TEST(EmulatedStream, DriftStatisticsMatchTheSpec) {
       if (!out.empty() && t <= fromSeconds(13.0)) last_moving = out.back();
     }
     var_p += last_rest.p_world.squaredNorm() / (3.0 * seeds);
-    var_yaw += std::pow(yawOf(last_rest.q_world_body), 2) / seeds;
+    var_yaw += std::pow(hero::estimation::so3::headingOf(last_rest.q_world_body), 2) / seeds;
     var_scale += std::pow(last_moving.p_world.x() / 20.0 - 1.0, 2) / seeds;
   }
   const EmulatedDrift& d = kVio.drift;
