@@ -87,7 +87,7 @@ class YamlMapReader {
     try {
       out = n.as<bool>();
     } catch (const YAML::Exception&) {
-      failKey(n, key, "expected true or false, got '" + n.Scalar() + "'");
+      failKey(n, key, "expected true or false, got " + describe(n));
     }
   }
   std::string text(const std::string& key, bool required) {
@@ -138,6 +138,13 @@ class YamlMapReader {
   }
 
  private:
+  // What a node holds, for an error message: its text, or its shape when it has no text.
+  static std::string describe(const YAML::Node& n) {
+    if (n.IsSequence()) return "a list";
+    if (n.IsMap()) return "a map";
+    if (n.IsNull()) return "nothing (an empty value)";
+    return "'" + n.Scalar() + "'";
+  }
   static std::string fmt(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);

@@ -1,8 +1,11 @@
-# hero_recorded: readers of recorded data (TUM trajectories, EuRoC IMU) and trajectory evaluation,
-# for replay and for tests on real data. Eigen and yaml-cpp only.
+# hero_recorded: readers and writers of recorded data (TUM and EuRoC CSV trajectories, EuRoC IMU)
+# and trajectory evaluation, for replay and for tests on real data. Eigen and yaml-cpp only.
 add_library(hero_recorded
   text_fields.cpp
+  trajectory_format.cpp
+  trajectory_file.cpp
   tum.cpp
+  euroc_trajectory.cpp
   euroc_imu.cpp
   trajectory_evaluation.cpp
 )

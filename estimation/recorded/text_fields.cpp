@@ -23,6 +23,29 @@ std::string quoted(std::string_view text) {
   return "'" + std::string(text) + "'";
 }
 
+// An optional sign and at least one digit: a stamp that can be converted without a double.
+bool isWholeNumber(std::string_view text) {
+  if (!text.empty() && (text.front() == '+' || text.front() == '-')) text.remove_prefix(1);
+  if (text.empty()) return false;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  return true;
+}
+
+[[noreturn]] void throwStampOutOfRange(std::string_view text, TimeUnit unit, const LineRef& where,
+                                       std::string_view column) {
+  const bool seconds = unit == TimeUnit::Seconds;
+  throw RecordedDataError(
+      where.source, where.line,
+      "column " + std::string(column) + " is " + quoted(text) +
+          ", out of range of the microsecond time base when read as " +
+          (seconds ? "seconds (|t| < 9.2e12 s)" : "nanoseconds (|t| < 9.2e21 ns)") +
+          ", expected a stamp in " + (seconds ? "seconds" : "nanoseconds") +
+          "; if the file's stamps are " + (seconds ? "nanoseconds" : "seconds") +
+          ", read it with time_unit " + (seconds ? "ns" : "s") + " or auto");
+}
+
 }  // namespace
 
 std::string_view trim(std::string_view s) {
@@ -90,6 +113,34 @@ std::int64_t parseInt64(std::string_view text, const LineRef& where, std::string
   return value;
 }
 
+TimeUs parseStampUs(std::string_view text, TimeUnit unit, const LineRef& where,
+                    std::string_view column) {
+  if (unit == TimeUnit::Nanoseconds && isWholeNumber(text)) {
+    std::string_view digits = text;
+    const bool negative = digits.front() == '-';
+    if (digits.front() == '+' || negative) digits.remove_prefix(1);
+    if (digits.size() <= 3) return 0;
+    const std::string us_text =
+        (negative ? "-" : "") + std::string(digits.substr(0, digits.size() - 3));
+    TimeUs stamp_us = 0;
+    const auto [end, ec] =
+        std::from_chars(us_text.data(), us_text.data() + us_text.size(), stamp_us);
+    if (ec != std::errc() || end != us_text.data() + us_text.size()) {
+      throwStampOutOfRange(text, unit, where, column);
+    }
+    return stamp_us;
+  }
+  const double value = parseFinite(text, where, column);
+  const double stamp_us = unit == TimeUnit::Seconds ? value * 1e6 : value * 1e-3;
+  // The time base holds [-2^63, 2^63) us; llround and the cast are undefined outside it.
+  const double limit_us = std::ldexp(1.0, 63);
+  if (!(stamp_us >= -limit_us && stamp_us < limit_us)) {
+    throwStampOutOfRange(text, unit, where, column);
+  }
+  return unit == TimeUnit::Seconds ? static_cast<TimeUs>(std::llround(stamp_us))
+                                   : static_cast<TimeUs>(std::trunc(stamp_us));
+}
+
 std::string formatSeconds(TimeUs stamp_us) {
   // Magnitude in unsigned arithmetic so that the most negative stamp does not overflow.
   const std::uint64_t magnitude = stamp_us < 0 ? 0 - static_cast<std::uint64_t>(stamp_us)
@@ -99,6 +150,10 @@ std::string formatSeconds(TimeUs stamp_us) {
                 static_cast<unsigned long long>(magnitude / 1000000),
                 static_cast<unsigned long long>(magnitude % 1000000));
   return text;
+}
+
+std::string formatNanoseconds(TimeUs stamp_us) {
+  return stamp_us == 0 ? std::string("0") : std::to_string(stamp_us) + "000";
 }
 
 void requireIncreasing(TimeUs previous_us, TimeUs stamp_us, const LineRef& where) {

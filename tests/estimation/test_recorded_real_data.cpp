@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "estimation/recorded/euroc_imu.hpp"
+#include "estimation/recorded/euroc_trajectory.hpp"
 #include "estimation/recorded/trajectory_evaluation.hpp"
+#include "estimation/recorded/trajectory_file.hpp"
 #include "estimation/recorded/tum.hpp"
 #include "tests/support/data_dir.hpp"
 
@@ -46,6 +49,43 @@ TEST(RecordedRealData, ReadsVislamRunsOfV102) {
     HERO_REQUIRE_DATA_PATH(
         path, "euroc/V1_02_medium/estimates/vislam_realtime_run" + std::to_string(run) + ".tum");
     EXPECT_GT(readTumFile(path).size(), 100u) << path;
+  }
+}
+
+// The ground truth and an estimate through readTrajectoryFile, then the estimate rewritten as a
+// EuRoC CSV and as a nanosecond TUM file and read back: same stamps to the microsecond, same ATE.
+TEST(RecordedRealData, TrajectoryFileReadsV101InEveryFormatWithTheSameAte) {
+  HERO_REQUIRE_DATA_PATH(gt_path, "euroc/V1_01_easy/groundtruth.tum");
+  HERO_REQUIRE_DATA_PATH(est_path, "euroc/V1_01_easy/estimates/vislam_realtime_run0.tum");
+  const TrajectoryFile gt = readTrajectoryFile(gt_path);
+  const TrajectoryFile est = readTrajectoryFile(est_path);
+  for (const TrajectoryFile* file : {&gt, &est}) {
+    EXPECT_EQ(file->format, TrajectoryFormat::Tum);
+    EXPECT_EQ(file->time_unit, TimeUnit::Seconds);
+    EXPECT_EQ(file->duplicates_dropped, 0u);
+  }
+  EXPECT_GT(gt.poses.size(), 28000u);
+  EXPECT_GT(est.poses.size(), 1900u);
+  const std::vector<StampedPose> via_tum = readTumFile(est_path);
+  ASSERT_EQ(via_tum.size(), est.poses.size());
+  for (std::size_t i = 0; i < via_tum.size(); ++i) {
+    ASSERT_EQ(via_tum[i].stamp_us, est.poses[i].stamp_us) << i;
+  }
+  const double ate_m = ateRmse(est.poses, gt.poses).rmse_m;
+
+  std::stringstream euroc;
+  writeEurocTrajectory(euroc, est.poses);
+  std::stringstream tum_ns;
+  writeTum(tum_ns, est.poses, TimeUnit::Nanoseconds);
+  for (std::stringstream* text : {&euroc, &tum_ns}) {
+    const TrajectoryFile back = readTrajectory(*text, "rewritten");
+    EXPECT_EQ(back.format, text == &euroc ? TrajectoryFormat::EurocCsv : TrajectoryFormat::Tum);
+    EXPECT_EQ(back.time_unit, TimeUnit::Nanoseconds);
+    ASSERT_EQ(back.poses.size(), est.poses.size());
+    for (std::size_t i = 0; i < back.poses.size(); ++i) {
+      ASSERT_EQ(back.poses[i].stamp_us, est.poses[i].stamp_us) << i;
+    }
+    EXPECT_NEAR(ateRmse(back.poses, gt.poses).rmse_m, ate_m, 1e-6);
   }
 }
 

@@ -86,7 +86,31 @@ TEST(RecordedTum, TimeNotStrictlyIncreasingGivesBothStamps) {
   EXPECT_THAT(e, HasSubstr("traj.tum:2:"));
   EXPECT_THAT(e, HasSubstr("10.250000"));
   EXPECT_THAT(e, HasSubstr("10.500000"));
-  EXPECT_THAT(tumError("3 0 0 0 0 0 0 1\n3 0 0 0 0 0 0 1\n"), HasSubstr("traj.tum:2:"));
+}
+
+TEST(RecordedTum, RepeatedStampIsDroppedKeepingTheFirst) {
+  std::istringstream in("3 1 0 0 0 0 0 1\n3 2 0 0 0 0 0 1\n4 3 0 0 0 0 0 1\n");
+  const auto poses = readTum(in, "traj.tum");
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_EQ(poses[0].p.x(), 1.0);
+  EXPECT_EQ(poses[1].p.x(), 3.0);
+}
+
+TEST(RecordedTum, NanosecondStampsAreReadExactlyNotOverflowed) {
+  // Read as seconds these would have overflowed the time base to -9223372036854.775808 s.
+  std::istringstream in(
+      "1403715274302142976 0 0 0 0 0 0 1\n"
+      "1403715274307142999 0 0 0 0 0 0 1\n");
+  const auto poses = readTum(in, "traj.tum");
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_EQ(poses[0].stamp_us, 1403715274302142);
+  EXPECT_EQ(poses[1].stamp_us, 1403715274307142);
+}
+
+TEST(RecordedTum, EurocCsvIsRefusedWithAHint) {
+  const std::string e = tumError("1403715274302142976,0,0,0,1,0,0,0\n");
+  EXPECT_THAT(e, HasSubstr("traj.tum:1: expected 8 columns (t x y z qx qy qz qw), got 1"));
+  EXPECT_THAT(e, HasSubstr("a EuRoC CSV?"));
 }
 
 TEST(RecordedTum, UnreadableFileNamesThePath) {

@@ -89,6 +89,17 @@ TEST(EmulatedParsing, ErrorsNameFileLineAndKey) {
             "m.yaml:2: emulated_streams[0]: unknown key 'colour'");
 }
 
+TEST(EmulatedParsing, BooleanGivenAListOrAMapSaysWhatItGot) {
+  const std::string head = "emulated_streams:\n  - name: v\n    kind: vio\n";
+  EXPECT_EQ(errorOf(head + "    reinit: {auto: [true]}\n"),
+            "m.yaml:4: emulated_streams[0].reinit.auto: expected true or false, got a list");
+  EXPECT_EQ(errorOf(head + "    reinit:\n      auto:\n        on: true\n"),
+            "m.yaml:6: emulated_streams[0].reinit.auto: expected true or false, got a map");
+  EXPECT_EQ(errorOf(head + "    reinit: {auto: }\n"),
+            "m.yaml:4: emulated_streams[0].reinit.auto: expected true or false, got nothing (an "
+            "empty value)");
+}
+
 TEST(EmulatedParsing, ConstructorRejectsBadSpecs) {
   EmulatedStreamSpec s = defaultSpec(EmulatedKind::Vio, "v");
   s.failure.lost_quality = 0.9;  // above degraded_quality
