@@ -1,6 +1,7 @@
 # apps/: the command-line programs, and the libraries that wire files and processes to the logic.
 add_library(hero_replay
   replay/replay_config.cpp
+  replay/derived_recording.cpp
   replay/replayed_stream.cpp
   replay/replay_runner.cpp
   replay/replay_report.cpp

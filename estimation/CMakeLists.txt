@@ -14,6 +14,11 @@ add_library(hero_estimation
   stream_selector.cpp
   transform_manager.cpp
   consensus_anchors.cpp
+  frames/sensor_to_body.cpp
+  frames/rotation_alignment.cpp
+  frames/imu_trace.cpp
+  frames/gravity_direction.cpp
+  frames/frame_monitor.cpp
   imu/pose_imu_filter.cpp
   resiliency_logic.cpp
 )

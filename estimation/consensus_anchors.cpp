@@ -18,12 +18,26 @@ bool commonTime(const PoseHistory& a, const PoseHistory& b, TimeUs& t) {
   return a.covers(t) && b.covers(t);
 }
 
-double median(std::vector<double>& v, std::size_t n) {
-  const auto mid = v.begin() + static_cast<long>(n / 2);
-  std::nth_element(v.begin(), mid, v.begin() + static_cast<long>(n));
-  if (n % 2 == 1) return *mid;
-  const double upper = *mid;
-  return 0.5 * (upper + *std::max_element(v.begin(), mid));
+// Weighted median of v[0, n) with weights w (the lower one where the cumulative weight reaches half
+// exactly, averaged with the next). Insertion sort of an index array: n is the number of streams.
+double weightedMedian(const std::vector<double>& v, const std::vector<double>& w,
+                      std::vector<std::size_t>& order, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t j = i;
+    for (; j > 0 && v[order[j - 1]] > v[i]; --j) order[j] = order[j - 1];
+    order[j] = i;
+  }
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) total += w[i];
+  double acc = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    acc += w[order[i]];
+    if (acc >= 0.5 * total) {
+      if (acc == 0.5 * total && i + 1 < n) return 0.5 * (v[order[i]] + v[order[i + 1]]);
+      return v[order[i]];
+    }
+  }
+  return v[order[n - 1]];
 }
 
 }  // namespace
@@ -35,7 +49,9 @@ ConsensusAnchors::ConsensusAnchors(std::size_t streams)
       scratch_x_(streams),
       scratch_y_(streams),
       scratch_z_(streams),
-      scratch_yaw_(streams) {}
+      scratch_yaw_(streams),
+      scratch_w_(streams),
+      scratch_order_(streams) {}
 
 bool ConsensusAnchors::join(int i, const PoseHistory& stream, const PoseHistory& output) {
   TimeUs t = 0;
@@ -52,7 +68,8 @@ bool ConsensusAnchors::join(int i, const PoseHistory& stream, const PoseHistory&
 
 bool ConsensusAnchors::residual(std::span<const PoseHistory* const> streams,
                                 const PoseHistory& output, std::size_t min_jurors,
-                                Eigen::Vector3d& dp, double& dyaw) {
+                                std::span<const double> disagreement, Eigen::Vector3d& dp,
+                                double& dyaw) {
   std::size_t n = 0;
   for (std::size_t k = 0; k < joined_.size(); ++k) {
     TimeUs t = 0;
@@ -64,11 +81,14 @@ bool ConsensusAnchors::residual(std::span<const PoseHistory* const> streams,
     scratch_y_[n] = r.y();
     scratch_z_[n] = r.z();
     scratch_yaw_[n] = wrap(so3::headingOf(q_out_src_[k] * src.q) - so3::headingOf(out.q));
+    scratch_w_[n] = 1.0 / (1.0 + std::max(0.0, disagreement[k]));
     ++n;
   }
   if (n < std::max<std::size_t>(min_jurors, 1)) return false;
-  dp = Eigen::Vector3d(median(scratch_x_, n), median(scratch_y_, n), median(scratch_z_, n));
-  dyaw = median(scratch_yaw_, n);
+  dp = Eigen::Vector3d(weightedMedian(scratch_x_, scratch_w_, scratch_order_, n),
+                       weightedMedian(scratch_y_, scratch_w_, scratch_order_, n),
+                       weightedMedian(scratch_z_, scratch_w_, scratch_order_, n));
+  dyaw = weightedMedian(scratch_yaw_, scratch_w_, scratch_order_, n);
   return true;
 }
 

@@ -23,17 +23,21 @@ class ConsensusAnchors {
   bool join(int i, const PoseHistory& stream, const PoseHistory& output);
   void leave(int i) { joined_[static_cast<std::size_t>(i)] = false; }
 
-  // Median over the joined streams (at least `min_jurors`) of where they put the output minus where
-  // it is, at each stream's latest common time: position (m, output frame) and heading (rad).
-  // False when too few streams can take part.
+  // Weighted median over the joined streams (at least `min_jurors`) of where they put the output
+  // minus where it is, at each stream's latest common time: position (m, output frame) and heading
+  // (rad). Juror k weighs 1 / (1 + disagreement[k]), its low-passed median squared distance to its
+  // peers in the consistency check, so that the streams that agree best carry the verdict.
+  // False when too few streams can take part. Does not allocate.
   bool residual(std::span<const PoseHistory* const> streams, const PoseHistory& output,
-                std::size_t min_jurors, Eigen::Vector3d& dp, double& dyaw);
+                std::size_t min_jurors, std::span<const double> disagreement, Eigen::Vector3d& dp,
+                double& dyaw);
 
  private:
   std::vector<bool> joined_;
   std::vector<Eigen::Quaterniond> q_out_src_;
   std::vector<Eigen::Vector3d> p_out_src_;
-  std::vector<double> scratch_x_, scratch_y_, scratch_z_, scratch_yaw_;
+  std::vector<double> scratch_x_, scratch_y_, scratch_z_, scratch_yaw_, scratch_w_;
+  std::vector<std::size_t> scratch_order_;
 };
 
 }  // namespace hero::estimation

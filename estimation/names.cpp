@@ -42,6 +42,8 @@ const char* toString(EventKind k) {
       return "rejected";
     case EventKind::ImuHealth:
       return "imu_health";
+    case EventKind::Frame:
+      return "frame";
   }
   return "?";
 }

@@ -14,6 +14,8 @@
 #include "estimation/checks/validity_check.hpp"
 #include "estimation/consensus_anchors.hpp"
 #include "estimation/event_log.hpp"
+#include "estimation/frames/frame_monitor.hpp"
+#include "estimation/frames/sensor_to_body.hpp"
 #include "estimation/imu/pose_imu_filter.hpp"
 #include "estimation/pose_history.hpp"
 #include "estimation/stream_selector.hpp"
@@ -34,9 +36,14 @@ constexpr double kMaxUntrackedS = 1.0;
 // Weight of one consistency round in the agreement score (about 10 s of memory at 0.1 s rounds).
 constexpr double kAgreementGain = 0.01;
 
-std::size_t historyCapacity(const StreamConfig& s, const ConsistencySettings& c) {
-  // The consistency window plus room to anchor a switch after a gap, at twice the nominal rate.
-  const double span_s = 2.0 * c.window_s + 2.0;
+// What a stream's history spans: the consistency window plus room to anchor a switch after a
+// gap, and the frame checks' levelling window.
+double historySpanS(const ResiliencyConfig& c) {
+  return std::max(2.0 * c.consistency.window_s + 2.0, c.frames.level_window_s + 1.0);
+}
+
+std::size_t historyCapacity(const StreamConfig& s, double span_s) {
+  // At twice the nominal rate.
   return static_cast<std::size_t>(std::ceil(2.0 * s.nominal_rate_hz * span_s)) + 8;
 }
 
@@ -53,7 +60,8 @@ void validateConfig(const ResiliencyConfig& c) {
 
 std::size_t outputHistoryCapacity(const ResiliencyConfig& c) {
   std::size_t capacity = 0;
-  for (const auto& s : c.streams) capacity = std::max(capacity, historyCapacity(s, c.consistency));
+  for (const auto& s : c.streams)
+    capacity = std::max(capacity, historyCapacity(s, historySpanS(c)));
   return capacity;
 }
 
@@ -63,16 +71,25 @@ std::vector<ConsistencyNoise> noiseOf(const ResiliencyConfig& c) {
   return n;
 }
 
+// Poses are compared only where a stream's samples are at most this many nominal periods apart.
+constexpr double kMaxBracketPeriods = 2.5;
+
+std::vector<double> maxBracketOf(const ResiliencyConfig& c) {
+  std::vector<double> b;
+  for (const auto& s : c.streams) b.push_back(kMaxBracketPeriods / s.nominal_rate_hz);
+  return b;
+}
+
 }  // namespace
 
 struct StreamRuntime {
-  StreamRuntime(const StreamConfig& c, const ConsistencySettings& cs)
+  StreamRuntime(const StreamConfig& c, double history_span_s)
       : cfg(c),
         sup(c),
         rate(c.nominal_rate_hz, c.rate),
         jump(c.jump),
         divergence(c.divergence),
-        history(historyCapacity(c, cs)) {}
+        history(historyCapacity(c, history_span_s)) {}
 
   const StreamConfig& cfg;
   StreamSupervisor sup;
@@ -88,6 +105,9 @@ struct StreamRuntime {
   bool vouched = false;       // passed a consistency comparison since it last restarted or failed
   double disagreement = 0.0;  // low-pass of its median squared distance to its peers
   bool has_disagreement = false;
+  // Its frames changed (levelled, or a body rotation corrected) since its last output sample: the
+  // output re-anchors on it as on a restart.
+  bool frame_changed = false;
 };
 
 bool providesPose(const StreamConfig& c) {
@@ -103,18 +123,26 @@ bool isGradual(const CheckResult& r) {
 struct ResiliencyLogic::Impl {
   explicit Impl(ResiliencyConfig c)
       : cfg((validateConfig(c), std::move(c))),
-        consistency(cfg.consistency, noiseOf(cfg)),
+        consistency(cfg.consistency, noiseOf(cfg), maxBracketOf(cfg)),
         imu_health(cfg.imu),
         filter(PoseImuFilterConfig{}),
         tm(outputHistoryCapacity(cfg), cfg.correction_rate_m_s, cfg.correction_rate_rad_s,
            cfg.gravity_aligned_frames),
-        consensus(cfg.streams.size()) {
+        consensus(cfg.streams.size()),
+        frames(cfg, historySpanS(cfg)) {
     streams.reserve(cfg.streams.size());
-    for (const auto& s : cfg.streams) streams.emplace_back(s, cfg.consistency);
+    for (const auto& s : cfg.streams) streams.emplace_back(s, historySpanS(cfg));
+    frame_changes.resize(cfg.streams.size());
+    frame_failures.resize(cfg.streams.size());
+    body_known.resize(cfg.streams.size());
     state.streams.resize(cfg.streams.size());
     candidates.resize(cfg.streams.size());
     eligible.resize(cfg.streams.size());
     verdicts.resize(cfg.streams.size());
+    disagreement.resize(cfg.streams.size());
+    for (const auto& s : cfg.streams) {
+      if (providesPose(s) && (best_rank < 0 || s.rank < best_rank)) best_rank = s.rank;
+    }
   }
 
   void failStream(StreamRuntime& s, TimeUs now, const CheckResult& r) {
@@ -134,15 +162,21 @@ struct ResiliencyLogic::Impl {
     if (!useConsensus() || !tm.initialized()) return;
     for (std::size_t i = 0; i < streams.size(); ++i) {
       const StreamRuntime& s = streams[i];
-      const bool healthy = s.sup.state() == StreamState::Healthy && providesPose(s.cfg);
+      // A stream that may be in another frame than its peers stays off the jury until the frame
+      // monitor has told: its heading is not the body's.
+      const bool healthy = s.sup.state() == StreamState::Healthy && providesPose(s.cfg) &&
+                           frames.eligible(static_cast<int>(i)) &&
+                           (frames.bodyKnown(static_cast<int>(i)) || !consistency.frameSuspect(i));
       const int k = static_cast<int>(i);
       if (healthy && !consensus.joined(k)) consensus.join(k, s.history, tm.outputHistory());
       if (!healthy && consensus.joined(k)) consensus.leave(k);
       eligible[i] = healthy ? &s.history : nullptr;
     }
+    for (std::size_t i = 0; i < streams.size(); ++i) disagreement[i] = streams[i].disagreement;
     Eigen::Vector3d dp;
     double dyaw = 0.0;
-    if (consensus.residual(eligible, tm.outputHistory(), cfg.consensus_min_jurors, dp, dyaw))
+    if (consensus.residual(eligible, tm.outputHistory(), cfg.consensus_min_jurors, disagreement, dp,
+                           dyaw))
       tm.setCorrection(dp, dyaw);
   }
 
@@ -154,7 +188,8 @@ struct ResiliencyLogic::Impl {
     StreamRuntime& s = streams[static_cast<std::size_t>(index)];
     const StampedPose out =
         tm.update(index, StampedPose{sample.stamp_us, sample.p_world, sample.q_world_body},
-                  restarted, s.history);
+                  restarted || s.frame_changed, s.history);
+    s.frame_changed = false;
     if (tm.lastAnchor() != TransformManager::Anchor::None &&
         tm.lastAnchor() != TransformManager::Anchor::First) {
       ++state.reanchors;
@@ -223,6 +258,13 @@ struct ResiliencyLogic::Impl {
   std::vector<SelectionCandidate> candidates;
   std::vector<const PoseHistory*> eligible;
   std::vector<ConsistencyVerdict> verdicts;
+  std::vector<double> disagreement;  // the streams' scores, handed to the consensus
+  FrameMonitor frames;
+  std::vector<FrameChange> frame_changes;
+  std::vector<CheckResult> frame_failures;
+  std::vector<char> body_known;
+  TimeUs first_eligible_us = -1;  // the start-up window counts from the first selectable stream
+  int best_rank = -1;             // the best rank of any pose stream
 };
 
 ResiliencyLogic::ResiliencyLogic(ResiliencyConfig config)
@@ -287,6 +329,10 @@ bool ResiliencyLogic::addOdometry(int index, const OdometrySample& sample) {
   }
   s.last_rejected = false;
 
+  // Into the body frame (the declared sensor), then the frames the checks found.
+  OdometrySample body = sample;
+  if (s.cfg.has_sensor_to_body) expressInBody(s.cfg.sensor_to_body, body);
+
   // A new frame: the stream bumped its reset counter, or it resumed after a re-init request
   // without being able to say so.
   bool restarted = s.has_sample && sample.reset_counter != s.reset_counter;
@@ -300,16 +346,18 @@ bool ResiliencyLogic::addOdometry(int index, const OdometrySample& sample) {
     s.divergence.restart();
     s.sup.restarted(now, sample.reset_counter, m.log);
   }
+  if (restarted || !s.has_sample) m.frames.restarted(index, now);
+  m.frames.correct(index, body);
   s.rate.addStamp(now);
   s.sup.sampleArrived(now);
   s.has_sample = true;
   s.last_stamp_us = now;
   s.reset_counter = sample.reset_counter;
-  s.last = sample;
+  s.last = body;
 
-  const CheckResult jump = s.jump.evaluate(sample);
-  const CheckResult divergence = s.divergence.evaluate(sample);
-  const CheckResult metrics = checkMetrics(sample.metrics, s.cfg.metrics);
+  const CheckResult jump = s.jump.evaluate(body);
+  const CheckResult divergence = s.divergence.evaluate(body);
+  const CheckResult metrics = checkMetrics(body.metrics, s.cfg.metrics);
   for (const CheckResult* r : {&jump, &divergence, &metrics}) {
     if (!r->pass) {
       m.failStream(s, now, *r);
@@ -317,14 +365,14 @@ bool ResiliencyLogic::addOdometry(int index, const OdometrySample& sample) {
     }
   }
 
-  if (sample.has(kPosition) && sample.has(kAttitude)) {
+  if (body.has(kPosition) && body.has(kAttitude)) {
     HistoryEntry e;
-    e.pose = StampedPose{now, sample.p_world, sample.q_world_body};
-    e.has_cov = sample.has_pose_cov;
-    if (e.has_cov) e.position_cov = sample.pose_cov.topLeftCorner<3, 3>();
+    e.pose = StampedPose{now, body.p_world, body.q_world_body};
+    e.has_cov = body.has_pose_cov;
+    if (e.has_cov) e.position_cov = body.pose_cov.topLeftCorner<3, 3>();
     s.history.push(e);
     if (index == m.selected && s.sup.state() == StreamState::Healthy)
-      m.emitOutput(index, sample, restarted);
+      m.emitOutput(index, body, restarted);
   }
   return true;
 }
@@ -333,7 +381,10 @@ void ResiliencyLogic::addImu(const ImuSample& sample) {
   Impl& m = *impl_;
   if (!m.cfg.imu.enabled) return;
   m.imu_seen = true;
-  if (m.imu_health.addSample(sample).pass) m.filter.addImu(sample);
+  if (m.imu_health.addSample(sample).pass) {
+    m.filter.addImu(sample);
+    m.frames.addImu(sample);
+  }
 }
 
 const HeroState& ResiliencyLogic::update(TimeUs now_us) {
@@ -351,10 +402,29 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
     for (std::size_t i = 0; i < n; ++i) {
       m.eligible[i] = m.streams[i].sup.acceptsChecks() ? &m.streams[i].history : nullptr;
     }
-    const bool undetermined = m.consistency.evaluate(now_us, m.eligible, m.verdicts);
+    // Frames first, so that the streams are compared in the frames they were found to have.
+    const bool imu_good = m.cfg.imu.enabled && m.imu_ok;
+    const std::size_t changes =
+        m.frames.evaluate(now_us, m.eligible, imu_good, m.log, m.frame_changes, m.frame_failures);
+    for (std::size_t c = 0; c < changes; ++c) {
+      const FrameChange& f = m.frame_changes[c];
+      StreamRuntime& s = m.streams[static_cast<std::size_t>(f.stream)];
+      s.history.reexpress(f.q_world, f.q_body);
+      s.jump.restart();
+      s.frame_changed = true;
+      m.consensus.leave(f.stream);
+    }
     for (std::size_t i = 0; i < n; ++i) {
-      if (!m.verdicts[i].judged) continue;
+      if (!m.frame_failures[i].pass) m.failStream(m.streams[i], now_us, m.frame_failures[i]);
+      m.body_known[i] = m.frames.bodyKnown(static_cast<int>(i));
+    }
+    const bool undetermined = m.consistency.evaluate(now_us, m.eligible, m.verdicts, m.body_known);
+    for (std::size_t i = 0; i < n; ++i) {
       StreamRuntime& s = m.streams[i];
+      if (!m.verdicts[i].judged) {
+        s.vouched |= m.verdicts[i].frames_differ;
+        continue;
+      }
       const double d2 = m.verdicts[i].median_d2;
       s.disagreement =
           s.has_disagreement ? (1.0 - kAgreementGain) * s.disagreement + kAgreementGain * d2 : d2;
@@ -388,7 +458,8 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
   for (std::size_t i = 0; i < n; ++i) {
     const StreamRuntime& s = m.streams[i];
     SelectionCandidate& c = m.candidates[i];
-    c.eligible = s.sup.state() == StreamState::Healthy && providesPose(s.cfg) && !s.history.empty();
+    c.eligible = s.sup.state() == StreamState::Healthy && providesPose(s.cfg) &&
+                 !s.history.empty() && m.frames.eligible(static_cast<int>(i));
     c.rank = s.cfg.rank;
     // Better: a smaller own covariance, and closer agreement with the other streams over time.
     const double sigma2 =
@@ -398,9 +469,18 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
     c.score = 1.0 / (cov * (1.0 + s.disagreement));
     c.healthy_for_s = toSeconds(now_us - s.sup.healthySinceUs());
   }
-  const int chosen = selectStream(
-      SelectionRules{m.cfg.selection, m.cfg.quality_switch_margin, m.cfg.return_hold_s}, m.selected,
-      m.candidates);
+  // Start-up: for startup_s after the first stream could be selected, wait for the best-ranked
+  // pose stream of the whole configuration rather than take whichever turned Healthy first.
+  if (m.first_eligible_us < 0) {
+    for (const SelectionCandidate& c : m.candidates) {
+      if (c.eligible) m.first_eligible_us = now_us;
+    }
+  }
+  const bool starting = m.selected < 0 && m.first_eligible_us >= 0 &&
+                        toSeconds(now_us - m.first_eligible_us) < m.cfg.startup_s;
+  const int chosen = selectStream(SelectionRules{m.cfg.selection, m.cfg.quality_switch_margin,
+                                                 m.cfg.return_hold_s, starting ? m.best_rank : -1},
+                                  m.selected, m.candidates);
   if (chosen != m.selected) {
     const std::string from =
         m.selected >= 0 ? m.cfg.streams[static_cast<std::size_t>(m.selected)].name : "none";
@@ -514,6 +594,9 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
 
 const HeroState& ResiliencyLogic::state() const {
   return impl_->state;
+}
+const StreamFrame& ResiliencyLogic::streamFrame(int stream) const {
+  return impl_->frames.frame(stream);
 }
 std::span<const ResiliencyEvent> ResiliencyLogic::events() const {
   return impl_->log.events;

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "estimation/frames/frame_monitor.hpp"
 #include "estimation/hero_state.hpp"
 #include "estimation/imu_sample.hpp"
 #include "estimation/odometry_sample.hpp"
@@ -40,6 +41,8 @@ class ResiliencyLogic {
   // Advances the logic to `now_us`: time-based checks, state machine, selection, output.
   const HeroState& update(TimeUs now_us);
   const HeroState& state() const;
+  // What the frame checks found for stream `stream` (body frame, world tilt, corrections).
+  const StreamFrame& streamFrame(int stream) const;
 
   // Asks streams to re-initialise now (the executive's RequestReinit): every stream that is not
   // Healthy when `failed` is true, plus the streams named in `names`. Each gets a fresh attempt

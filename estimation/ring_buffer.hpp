@@ -34,6 +34,7 @@ class RingBuffer {
   std::size_t capacity() const { return data_.size(); }
   bool empty() const { return size_ == 0; }
   const T& operator[](std::size_t i) const { return data_[(head_ + i) % data_.size()]; }
+  T& operator[](std::size_t i) { return data_[(head_ + i) % data_.size()]; }
   const T& front() const { return (*this)[0]; }
   const T& back() const { return (*this)[size_ - 1]; }
 

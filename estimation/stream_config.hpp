@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "estimation/frames/sensor_to_body.hpp"
 #include "estimation/odometry_sample.hpp"
 
 namespace YAML {
@@ -60,11 +61,13 @@ struct MetricThresholds {
 };
 
 // Noise of the stream's pose increments over the consistency window (added to the covariance
-// growth when the stream reports a covariance). Odometry error grows with the distance travelled,
-// so the translation sigma is a floor plus a fraction of the increment's length.
+// growth when the stream reports a covariance): a floor plus an optional share of the increment's
+// length. The default is a floor only: measured on the EuRoC VISLAM runs, the disagreement of two
+// streams' increments does not grow with speed, and a per-metre share opens the gate so wide at
+// speed that a 0.3 m/s drift hides in it (docs/configuration.md, "consistency").
 struct ConsistencyNoise {
-  double increment_sigma_m = 0.05;
-  double increment_sigma_per_m = 0.02;
+  double increment_sigma_m = 0.075;
+  double increment_sigma_per_m = 0.0;
   double increment_sigma_rad = 0.02;
 };
 
@@ -79,6 +82,14 @@ struct ReinitPolicy {
   bool expect_reset = true;
 };
 
+// What a stream's world frame is. GravityAligned: z up (VIO, LIO, anything with an IMU); HeRO
+// still checks it against gravity when it can. Tilted: not gravity-aligned (e.g. a visual SLAM
+// whose world is its first camera pose); HeRO levels it before the stream may feed the output.
+// Auto: HeRO measures the tilt and levels the stream when it is tilted.
+enum class WorldFrame : std::uint8_t { GravityAligned = 0, Tilted = 1, Auto = 2 };
+
+const char* toString(WorldFrame w);
+
 struct StreamConfig {
   std::string name;
   int rank = 0;  // 0 is the most preferred
@@ -91,6 +102,10 @@ struct StreamConfig {
   MetricThresholds metrics;
   ConsistencyNoise consistency;
   ReinitPolicy reinit;
+  // The sensor whose pose the stream publishes (absent: the body itself, unverified).
+  bool has_sensor_to_body = false;
+  SensorToBody sensor_to_body;
+  WorldFrame world = WorldFrame::GravityAligned;
 };
 
 enum class SelectionPolicy : std::uint8_t { Ranked = 0, QualityWeighted = 1 };
@@ -109,11 +124,34 @@ struct ImuThresholds {
   RateThresholds rate{0.5, 0.5, 5.0, 0.5};
 };
 
+// How HeRO checks and repairs the streams' frames (docs/resiliency_logic.md, "Frames").
+struct FrameSettings {
+  // With an IMU, a stream's world tilt is measured over this window of its poses against the
+  // accelerometer (its two halves must agree); without one, over this window of attitudes against
+  // the majority's.
+  double level_window_s = 1.5;
+  double level_agreement_rad = 0.05;    // the halves' gravity directions may differ by this
+  double gravity_tolerance_m_s2 = 1.0;  // |measured gravity| may differ from g by this
+  // A gravity_aligned stream is levelled (with an event) when its world is tilted beyond this.
+  double max_tilt_rad = 0.087;
+  // A stream whose motion matches the body's after a constant rotation larger than this is named
+  // as a frame mismatch; smaller rotations are a stream's ordinary attitude error.
+  double min_mismatch_rad = 0.175;
+  // Frames are compared on angular rates until the constant rotation between them is pinned
+  // down: the rates' standard deviation about their second-most-excited axis reaches this
+  // (frames/rotation_alignment.hpp). Hovering without turning pins nothing down.
+  double min_rate_spread_rad_s = 0.1;
+};
+
 struct ResiliencyConfig {
   std::vector<StreamConfig> streams;
   SelectionPolicy selection = SelectionPolicy::Ranked;
   double quality_switch_margin = 0.2;  // QualityWeighted: a candidate must score this much better
-  double return_hold_s = 0.0;  // Ranked: > 0 returns to a preferred stream Healthy this long
+  // Ranked: returns to a better-ranked stream once it has been Healthy this long (0: never).
+  double return_hold_s = 5.0;
+  // From the moment the first stream could be selected, the selection waits this long for the
+  // best-ranked pose stream before it takes a worse one (no wait once that one is eligible).
+  double startup_s = 5.0;
   bool gravity_aligned_frames = true;  // streams' world frames have z up: anchor on heading only
   // Pull the output towards the median of what the Healthy streams predict (consensus_anchors.hpp);
   // needs at least `consensus_min_jurors` of them, and gravity-aligned frames.
@@ -128,17 +166,28 @@ struct ResiliencyConfig {
   double correction_rate_rad_s = 0.05;  // and its attitude correction
   ConsistencySettings consistency;
   ImuThresholds imu;
+  FrameSettings frames;
 };
 
 // Parses one stream entry. `keys_for_caller` lists extra keys the caller owns (e.g. replay's `file`
 // and `faults`); any other unknown key is an error, so typos do not pass silently.
+// Files a stream names (a EuRoC sensor.yaml for `sensor_to_body`) are resolved against `data_dir`,
+// or the configuration file's folder when it is empty.
 StreamConfig parseStreamConfig(const YAML::Node& node, const std::string& file,
-                               const std::vector<std::string>& keys_for_caller = {});
+                               const std::vector<std::string>& keys_for_caller = {},
+                               const std::string& data_dir = "");
+
+// A sensor pose on the vehicle, T_BS, as {T_BS: [16 numbers, row-major 4x4]}, {translation:
+// [x, y, z] (m), quaternion_xyzw: [qx, qy, qz, qw]} or {euroc_sensor_yaml: PATH} (PATH relative
+// to `data_dir`). `key_path` names the map in error messages.
+SensorToBody parseSensorToBody(const YAML::Node& node, const std::string& file,
+                               const std::string& key_path, const std::string& data_dir);
 
 // Parses a whole configuration: a `resiliency:` map (optional) and a `streams:` list (required).
 ResiliencyConfig parseResiliencyConfig(const YAML::Node& root, const std::string& file,
                                        const std::vector<std::string>& stream_keys_for_caller = {},
-                                       const std::vector<std::string>& root_keys_for_caller = {});
+                                       const std::vector<std::string>& root_keys_for_caller = {},
+                                       const std::string& data_dir = "");
 
 // Reads and parses a YAML file; errors name the file.
 ResiliencyConfig loadResiliencyConfig(const std::string& path);

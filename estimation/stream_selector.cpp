@@ -17,7 +17,11 @@ int selectStream(const SelectionRules& rules, int current,
       best = i;
     }
   }
-  if (!current_ok) return best;
+  if (!current_ok) {
+    const bool wait = policy == SelectionPolicy::Ranked && rules.wait_for_rank >= 0 && best >= 0 &&
+                      candidates[best].rank > rules.wait_for_rank;
+    return wait ? -1 : best;
+  }
   if (policy == SelectionPolicy::Ranked) {
     const bool take_back = rules.return_hold_s > 0.0 &&
                            candidates[best].rank < candidates[current].rank &&

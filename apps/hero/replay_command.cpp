@@ -32,11 +32,16 @@ int replayCommand(const std::vector<std::string>& args) {
   const replay::ReplayConfig config = replay::loadReplayConfig(*config_path, data_dir);
   if (!quiet) std::fprintf(stderr, "hero replay: reading %zu streams\n", config.streams.size());
   const replay::ReplayInputs inputs = replay::loadReplayInputs(config);
+  for (std::size_t i = 0; i < inputs.files.size(); ++i) {
+    const std::string note = estimation::duplicatesNote(inputs.files[i], config.streams[i].file);
+    if (!quiet && !note.empty()) std::fprintf(stderr, "hero replay: %s\n", note.c_str());
+  }
   const replay::ReplayResult result = replay::runReplay(config, inputs, [&](double f) {
     if (!quiet) std::fprintf(stderr, "\rhero replay: %3.0f%%", 100.0 * f);
   });
   if (!quiet) std::fputs("\n", stderr);
   replay::writeReplayReport(config, result, *out_dir);
+  replay::writeDerivedRecordings(config, inputs, *out_dir);
 
   if (!quiet) {
     int detected = 0;
@@ -47,6 +52,12 @@ int replayCommand(const std::vector<std::string>& args) {
         result.output_ate_rmse_m ? std::to_string(*result.output_ate_rmse_m).c_str() : "n/a",
         result.switches, result.reinit_requests, result.max_switch_jump_m);
     std::printf("faults: %d of %zu detected\n", detected, result.detections.size());
+    if (result.followed_stream >= 0 && result.followed_ate_rmse_m &&
+        result.median_stream_ate_rmse_m) {
+      std::printf("followed %s (ATE %.6f m) longest; median stream ATE %.6f m\n",
+                  result.streams[static_cast<std::size_t>(result.followed_stream)].name.c_str(),
+                  *result.followed_ate_rmse_m, *result.median_stream_ate_rmse_m);
+    }
     std::printf("wrote %s/{output.tum,events.csv,summary.json}\n", out_dir->c_str());
   }
   return 0;

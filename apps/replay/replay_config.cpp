@@ -130,17 +130,35 @@ ReplayConfig loadReplayConfig(const std::string& path, const std::optional<std::
   if (root["data_dir"]) base = resolve(config_dir.string(), root["data_dir"].Scalar());
   if (data_dir) base = fs::absolute(*data_dir).string();
 
-  estimation::applyStreamDefaults(root, path, {"name", "file", "faults"});
+  estimation::applyStreamDefaults(root, path, {"name", "file", "faults", "derive"});
   c.resiliency = estimation::parseResiliencyConfig(
-      root, path, {"file", "faults"},
-      {"data_dir", "ground_truth", "imu", "replay", "stream_defaults"});
+      root, path, {"file", "faults", "format", "time_unit", "derive"},
+      {"data_dir", "ground_truth", "imu", "replay", "stream_defaults"}, base);
 
   for (const auto& s : root["streams"]) {
     ReplayStreamSpec spec;
     const std::string name = s["name"].Scalar();
     if (!s["file"])
-      fail(path, s, "stream '" + name + "': missing required key 'file' (a TUM trajectory)");
+      fail(path, s,
+           "stream '" + name + "': missing required key 'file' (a TUM or EuRoC CSV trajectory)");
+    if (!s["file"].IsScalar() || s["file"].Scalar().empty())
+      fail(path, s["file"], "stream '" + name + "'.file: expected a file path");
     spec.file = resolve(base, s["file"].Scalar());
+    if (const YAML::Node f = s["format"]) {
+      const std::string v = f.IsScalar() ? f.Scalar() : std::string();
+      spec.read.format = estimation::trajectoryFormatFromName(v);
+      if (!spec.read.format && v != "auto")
+        fail(path, f,
+             "stream '" + name + "'.format: expected auto, tum or euroc_csv, got '" + v + "'");
+    }
+    if (const YAML::Node u = s["time_unit"]) {
+      const std::string v = u.IsScalar() ? u.Scalar() : std::string();
+      spec.read.time_unit = estimation::timeUnitFromName(v);
+      if (!spec.read.time_unit && v != "auto")
+        fail(path, u, "stream '" + name + "'.time_unit: expected auto, s or ns, got '" + v + "'");
+    }
+    if (const YAML::Node d = s["derive"])
+      spec.derive = parseDerivedRecording(d, path, "stream '" + name + "'.derive", base);
     if (const YAML::Node faults = s["faults"]) {
       if (!faults.IsSequence()) fail(path, faults, "stream '" + name + "'.faults: expected a list");
       for (const auto& f : faults) spec.faults.push_back(parseFault(path, f, name));

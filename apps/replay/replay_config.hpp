@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/replay/derived_recording.hpp"
+#include "estimation/recorded/trajectory_file.hpp"
 #include "estimation/stream_config.hpp"
 
 namespace hero::replay {
@@ -25,7 +27,9 @@ struct FaultSpec {
 };
 
 struct ReplayStreamSpec {
-  std::string file;  // TUM trajectory, absolute after loading
+  std::string file;                        // TUM or EuRoC CSV trajectory, absolute after loading
+  estimation::TrajectoryReadOptions read;  // `format:` and `time_unit:` (unset: detected)
+  std::optional<DerivedRecording> derive;  // re-express the recording before replaying it
   std::vector<FaultSpec> faults;
 };
 

@@ -49,17 +49,32 @@ std::string summaryJson(const ReplayConfig& config, const ReplayResult& r) {
       {"switches", r.switches},
       {"reinit_requests", r.reinit_requests},
       {"samples", r.output.size()},
+      {"followed_stream",
+       r.followed_stream >= 0
+           ? nlohmann::json(r.streams[static_cast<std::size_t>(r.followed_stream)].name)
+           : nlohmann::json(nullptr)},
+      {"followed_stream_ate_rmse_m", optional(r.followed_ate_rmse_m)},
+      {"median_stream_ate_rmse_m", optional(r.median_stream_ate_rmse_m)},
   };
   j["streams"] = nlohmann::json::array();
   for (const auto& s : r.streams) {
     j["streams"].push_back({{"name", s.name},
                             {"ate_rmse_m", optional(s.ate_rmse_m)},
+                            {"ate_over_output_m", optional(s.ate_over_output_m)},
                             {"healthy_fraction", s.healthy_fraction},
                             {"samples", s.samples},
                             {"delivered", s.delivered},
                             {"resets", s.resets},
                             {"reinit_requests", s.reinit_requests},
-                            {"final_state", s.final_state}});
+                            {"final_state", s.final_state},
+                            {"selected_s", s.selected_s},
+                            {"file_format", s.format},
+                            {"time_unit", s.time_unit},
+                            {"duplicates_dropped", s.duplicates_dropped},
+                            {"body_frame", s.body_frame},
+                            {"world_frame", s.world_frame},
+                            {"tilt_deg", s.tilt_deg},
+                            {"body_rotation_deg", s.body_rotation_deg}});
   }
   j["detections"] = nlohmann::json::array();
   for (const auto& d : r.detections) {
@@ -74,6 +89,23 @@ std::string summaryJson(const ReplayConfig& config, const ReplayResult& r) {
          {"check", d.check.empty() ? nlohmann::json(nullptr) : nlohmann::json(d.check)}});
   }
   return j.dump(2) + "\n";
+}
+
+void writeDerivedRecordings(const ReplayConfig& config, const ReplayInputs& inputs,
+                            const std::string& dir) {
+  namespace fs = std::filesystem;
+  for (std::size_t i = 0; i < config.streams.size() && i < inputs.derived_text.size(); ++i) {
+    if (!config.streams[i].derive) continue;
+    const fs::path folder = fs::path(dir) / "derived";
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw std::runtime_error(folder.string() + ": cannot create: " + ec.message());
+    const fs::path file =
+        folder / (config.resiliency.streams[i].name + derivedExtension(*config.streams[i].derive));
+    auto out = openForWrite(file);
+    out << inputs.derived_text[i];
+    if (!out) throw std::runtime_error(file.string() + ": write failed");
+  }
 }
 
 void writeReplayReport(const ReplayConfig& config, const ReplayResult& r, const std::string& dir) {

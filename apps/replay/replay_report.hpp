@@ -12,6 +12,10 @@ namespace hero::replay {
 void writeReplayReport(const ReplayConfig& config, const ReplayResult& result,
                        const std::string& dir);
 
+// The files the derived streams would have written (`derive:`), as DIR/derived/NAME.tum|.csv.
+void writeDerivedRecordings(const ReplayConfig& config, const ReplayInputs& inputs,
+                            const std::string& dir);
+
 // The summary.json document as text (also what writeReplayReport writes).
 std::string summaryJson(const ReplayConfig& config, const ReplayResult& result);
 

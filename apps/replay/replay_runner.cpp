@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "apps/replay/replayed_stream.hpp"
+#include "estimation/frames/sensor_to_body.hpp"
 #include "estimation/recorded/euroc_imu.hpp"
 #include "estimation/recorded/recorded_data_error.hpp"
 #include "estimation/recorded/trajectory_evaluation.hpp"
@@ -17,12 +19,26 @@ using namespace hero::estimation;
 
 ReplayInputs loadReplayInputs(const ReplayConfig& config) {
   ReplayInputs in;
-  for (const auto& s : config.streams) {
-    in.streams.push_back(readTumFile(s.file));
-    if (in.streams.back().size() < 2) throw RecordedDataError(s.file, "fewer than two poses");
+  for (std::size_t i = 0; i < config.streams.size(); ++i) {
+    const ReplayStreamSpec& s = config.streams[i];
+    TrajectoryFile file = readTrajectoryFile(s.file, s.read);
+    in.recordings.push_back(file.poses);
+    std::string derived;
+    if (s.derive) {
+      // Read back what the derived algorithm wrote, through the same reader as any file.
+      derived = deriveRecordingText(file.poses, *s.derive);
+      std::istringstream text(derived);
+      file = readTrajectory(
+          text, s.file + " (as stream '" + config.resiliency.streams[i].name + "' publishes it)",
+          s.read);
+    }
+    if (file.poses.size() < 2) throw RecordedDataError(s.file, "fewer than two poses");
+    in.streams.push_back(file.poses);
+    in.derived_text.push_back(std::move(derived));
+    in.files.push_back(std::move(file));
   }
   if (config.imu) in.imu = readEurocImuFile(*config.imu);
-  if (config.ground_truth) in.ground_truth = readTumFile(*config.ground_truth);
+  if (config.ground_truth) in.ground_truth = readTrajectoryFile(*config.ground_truth).poses;
   return in;
 }
 
@@ -107,6 +123,7 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
 
   ResiliencyLogic logic(config.resiliency);
   std::vector<double> healthy_s(n, 0.0);
+  std::vector<double> selected_s(n, 0.0);
   std::vector<std::size_t> delivered(n, 0);
   std::vector<std::uint32_t> requests(n, 0);
   std::vector<bool> anchor_step;  // parallel to r.output
@@ -131,8 +148,12 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
       if (const auto sample = streams[i].deliver(msg.index)) {
         ++delivered[i];
         if (logic.addOdometry(msg.source, *sample)) {
-          published[i].push_back(Published{sample->stamp_us, sample->p_world, sample->q_world_body,
-                                           sample->reset_counter});
+          // The body's motion as the stream saw it (its declared sensor pose converted).
+          OdometrySample body = *sample;
+          const StreamConfig& sc = config.resiliency.streams[i];
+          if (sc.has_sensor_to_body) expressInBody(sc.sensor_to_body, body);
+          published[i].push_back(
+              Published{body.stamp_us, body.p_world, body.q_world_body, body.reset_counter});
         }
       }
     }
@@ -142,6 +163,7 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
     for (std::size_t i = 0; i < n; ++i) {
       if (st.streams[i].state == StreamState::Healthy) healthy_s[i] += dt;
     }
+    if (st.selected >= 0) selected_s[static_cast<std::size_t>(st.selected)] += dt;
     last_update = msg.stamp_us;
 
     for (const auto& e : logic.events()) {
@@ -181,9 +203,48 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
     const double span =
         toSeconds(inputs.streams[i].back().stamp_us - inputs.streams[i].front().stamp_us);
     f.healthy_fraction = span > 0 ? std::min(1.0, healthy_s[i] / span) : 0.0;
-    if (!inputs.ground_truth.empty())
-      f.ate_rmse_m = ateRmse(inputs.streams[i], inputs.ground_truth, kGtMaxGapUs).rmse_m;
+    f.selected_s = selected_s[i];
+    const auto& recording = i < inputs.recordings.size() ? inputs.recordings[i] : inputs.streams[i];
+    if (!inputs.ground_truth.empty()) {
+      f.ate_rmse_m = ateRmse(recording, inputs.ground_truth, kGtMaxGapUs).rmse_m;
+      if (r.output.size() >= 3) {
+        std::vector<StampedPose> during;
+        for (const StampedPose& p : recording) {
+          if (p.stamp_us >= r.output.front().stamp_us && p.stamp_us <= r.output.back().stamp_us)
+            during.push_back(p);
+        }
+        if (during.size() >= 3)
+          f.ate_over_output_m = ateRmse(during, inputs.ground_truth, kGtMaxGapUs).rmse_m;
+      }
+    }
+    if (i < inputs.files.size()) {
+      f.format = std::string(formatName(inputs.files[i].format));
+      f.time_unit = std::string(timeUnitName(inputs.files[i].time_unit));
+      f.duplicates_dropped = inputs.files[i].duplicates_dropped;
+    }
+    const StreamFrame& frame = logic.streamFrame(static_cast<int>(i));
+    f.body_frame = toString(frame.body);
+    f.world_frame = toString(frame.world);
+    f.tilt_deg = frame.tilt_rad * 180.0 / M_PI;
+    f.body_rotation_deg = Eigen::AngleAxisd(frame.q_body_fix).angle() * 180.0 / M_PI;
     r.streams.push_back(f);
+  }
+  // The stream followed longest, and the median stream, by the ATE of their recordings.
+  std::vector<double> ates;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (r.streams[i].ate_over_output_m) ates.push_back(*r.streams[i].ate_over_output_m);
+    if (selected_s[i] > 0.0 &&
+        (r.followed_stream < 0 ||
+         selected_s[i] > selected_s[static_cast<std::size_t>(r.followed_stream)]))
+      r.followed_stream = static_cast<int>(i);
+  }
+  if (r.followed_stream >= 0)
+    r.followed_ate_rmse_m =
+        r.streams[static_cast<std::size_t>(r.followed_stream)].ate_over_output_m;
+  if (!ates.empty()) {
+    std::sort(ates.begin(), ates.end());
+    const std::size_t h = ates.size() / 2;
+    r.median_stream_ate_rmse_m = ates.size() % 2 ? ates[h] : 0.5 * (ates[h - 1] + ates[h]);
   }
 
   // Detections: the first failed check on the stream after the fault first acted.

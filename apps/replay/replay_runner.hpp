@@ -8,6 +8,7 @@
 
 #include "apps/replay/replay_config.hpp"
 #include "estimation/imu_sample.hpp"
+#include "estimation/recorded/trajectory_file.hpp"
 #include "estimation/reinit_request.hpp"
 #include "estimation/resiliency_event.hpp"
 #include "estimation/stamped_pose.hpp"
@@ -16,6 +17,10 @@ namespace hero::replay {
 
 struct ReplayInputs {
   std::vector<std::vector<estimation::StampedPose>> streams;  // parallel to the configured streams
+  // What each stream's file held before a `derive:` re-expressed it (its ATE is the stream's).
+  std::vector<std::vector<estimation::StampedPose>> recordings;
+  std::vector<std::string> derived_text;  // the derived file, "" for a stream without derive
+  std::vector<estimation::TrajectoryFile> files;  // format, unit, duplicates of what was replayed
   std::vector<estimation::ImuSample> imu;
   std::vector<estimation::StampedPose> ground_truth;
 };
@@ -26,12 +31,24 @@ ReplayInputs loadReplayInputs(const ReplayConfig& config);
 struct StreamFigures {
   std::string name;
   std::optional<double> ate_rmse_m;  // of the recording itself, before faults
-  double healthy_fraction = 0.0;     // of the time from its first to its last sample
+  // The same over the time the output spans (what the output is compared with).
+  std::optional<double> ate_over_output_m;
+  double healthy_fraction = 0.0;  // of the time from its first to its last sample
   std::size_t samples = 0;
   std::size_t delivered = 0;
   std::uint32_t resets = 0;
   std::uint32_t reinit_requests = 0;
   std::string final_state;
+  double selected_s = 0.0;  // time it fed the output
+  // What was replayed: its file's format and unit, and the duplicated stamps dropped.
+  std::string format;
+  std::string time_unit;
+  std::size_t duplicates_dropped = 0;
+  // What the frame checks found (estimation/frames/frame_monitor.hpp).
+  std::string body_frame;   // unverified, verified, rotated
+  std::string world_frame;  // unverified, aligned, levelled, unreconcilable
+  double tilt_deg = 0.0;
+  double body_rotation_deg = 0.0;  // the rotation it was found to publish, when rotated
 };
 
 struct Detection {
@@ -67,6 +84,11 @@ struct ReplayResult {
   std::size_t anchor_steps = 0;
   int switches = 0;  // changes of the selected stream (not the first selection)
   int reinit_requests = 0;
+  // The stream selected longest and the median of the streams, by their recordings' ATE over the
+  // time the output spans (StreamFigures::ate_over_output_m): the output should be no worse.
+  int followed_stream = -1;
+  std::optional<double> followed_ate_rmse_m;
+  std::optional<double> median_stream_ate_rmse_m;
 };
 
 // `progress(fraction)` is called now and then with the share of messages processed.

@@ -17,7 +17,7 @@ stream_defaults:
   rate: {min_fraction: 0.5, window_s: 1.0, gap_periods: 2.5, recover_hold_s: 1.0}
   jump: {max_speed_m_s: 4.0, position_margin_m: 0.05, max_angular_rate_rad_s: 3.0, attitude_margin_rad: 0.05}
   divergence: {max_position_cov_trace_m2: 0.5, max_trace_growth_m2_s: 0.3}
-  consistency: {increment_sigma_m: 0.05, increment_sigma_per_m: 0.02, increment_sigma_rad: 0.02}
+  consistency: {increment_sigma_m: 0.075, increment_sigma_per_m: 0.0, increment_sigma_rad: 0.02}
   reinit: {max_attempts: 3, backoff_s: 0.5, backoff_factor: 2.0, timeout_s: 5.0, probation_s: 2.0}
 streams:
   - name: run0

@@ -64,7 +64,7 @@ streams:
 
 TEST(ReplayConfig, BadInputNamesFileLineAndKey) {
   EXPECT_EQ(errorOf("streams:\n  - name: a\n"),
-            "cfg.yaml:2: stream 'a': missing required key 'file' (a TUM trajectory)");
+            "cfg.yaml:2: stream 'a': missing required key 'file' (a TUM or EuRoC CSV trajectory)");
   EXPECT_EQ(errorOf("streams:\n  - name: a\n    file: a.tum\n    faults:\n      - {type: quake, "
                     "start_s: 1}\n"),
             "cfg.yaml:5: stream 'a' fault: type must be one of gap, jump, drift, divergence, "

@@ -132,10 +132,15 @@ TEST(ConsensusAnchors, MedianOfAnchoredStreamsIgnoresAnOutlier) {
   for (auto& x : s) h.push_back(&x);
   Eigen::Vector3d dp;
   double dyaw = 0.0;
-  ASSERT_TRUE(jury.residual(h, out, 3, dp, dyaw));
+  const std::vector<double> equal(4, 0.0);
+  ASSERT_TRUE(jury.residual(h, out, 3, equal, dp, dyaw));
   EXPECT_LT(dp.norm(), 0.011);  // median of {0, 0.02, 0, 1}: the outlier has no say
   EXPECT_NEAR(dyaw, 0.0, 1e-9);
+  // The two streams that agree worst with their peers weigh a tenth: the two others decide.
+  const std::vector<double> scores{0.0, 9.0, 0.0, 9.0};
+  ASSERT_TRUE(jury.residual(h, out, 3, scores, dp, dyaw));
+  EXPECT_LT(dp.norm(), 1e-9);
   jury.leave(0);
   jury.leave(1);
-  EXPECT_FALSE(jury.residual(h, out, 3, dp, dyaw));  // two jurors are too few
+  EXPECT_FALSE(jury.residual(h, out, 3, equal, dp, dyaw));  // two jurors are too few
 }

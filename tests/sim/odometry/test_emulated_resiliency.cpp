@@ -101,7 +101,9 @@ TEST(EmulatedResiliency, VioFailureInDustIsDetectedAndLioSelected) {
   EXPECT_GE(requests, 1);
   EXPECT_FALSE(hasEvent(events, EventKind::CheckFailed, "lio"))
       << "dust 0.7 leaves the LIO healthy";
-  EXPECT_EQ(logic.state().selected, 1);
+  EXPECT_EQ(logic.state().selected, 0)
+      << "the VIO, preferred, takes the output back once Healthy for return_hold_s (5 s)";
+  EXPECT_TRUE(hasEvent(events, EventKind::Switch, "vio", 40.0));
   // The VIO came back once the dust settled, at a new origin, and passed probation again.
   EXPECT_EQ(f.streams[0].resetCounter(), 1u);
   EXPECT_TRUE(hasEvent(events, EventKind::Reset, "vio", 30.0));
