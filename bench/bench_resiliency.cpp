@@ -1,6 +1,9 @@
 // Steady-state cost of ResiliencyLogic: one odometry sample of one stream plus update(), with every
-// stream Healthy, the IMU enabled and fed at its nominal rate, and the consistency check running on
-// full histories. Architecture rule 5: this path never touches the heap; the benchmark checks that.
+// stream Healthy, the IMU enabled and fed at its nominal rate, the consistency check running on
+// full histories, and every stream publishing a sensor's pose (its declared sensor_to_body
+// converts each sample) in a world of its own; the vehicle turns about one axis only, so the frame
+// monitor never pins the frames down and keeps comparing every pair (its costliest state).
+// Architecture rule 5: this path never touches the heap; the benchmark checks that.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
@@ -75,6 +78,15 @@ struct StreamPose {
   Eigen::Quaterniond q;
 };
 
+// The sensor stream i publishes: turned about z and x by a stream-dependent angle, 10 cm out.
+hero::estimation::SensorToBody sensorOf(int i) {
+  hero::estimation::SensorToBody e;
+  e.q_body_sensor = Eigen::AngleAxisd(0.5 * i, Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(0.2 * i, Eigen::Vector3d::UnitX());
+  e.p_body_sensor = Eigen::Vector3d(0.1, -0.05 * i, 0.02);
+  return e;
+}
+
 // All inputs of the run, generated before timing starts. Stream i reports in its own world frame
 // (rotated and shifted from the others) and samples at an offset of i/N of the period, so that
 // the N streams' samples interleave evenly.
@@ -90,9 +102,11 @@ struct Scenario {
         const double t_s = hero::toSeconds(odometryStamp(i, j) - kStartUs);
         const Eigen::Vector3d dtheta = gaussian3(rng, kAttitudeNoiseRad);
         const Eigen::Quaterniond q_noise(Eigen::AngleAxisd(dtheta.norm(), dtheta.normalized()));
+        const hero::estimation::SensorToBody sensor = sensorOf(i);
+        const Eigen::Vector3d p_sensor = positionAt(t_s) + attitudeAt(t_s) * sensor.p_body_sensor;
         table.push_back(
-            {q_stream_world * positionAt(t_s) + p_stream_world + gaussian3(rng, kPositionNoiseM),
-             (q_stream_world * attitudeAt(t_s) * q_noise).normalized()});
+            {q_stream_world * p_sensor + p_stream_world + gaussian3(rng, kPositionNoiseM),
+             (q_stream_world * attitudeAt(t_s) * q_noise * sensor.q_body_sensor).normalized()});
       }
     }
     imu.reserve(kImuPerCycle);
@@ -124,6 +138,8 @@ ResiliencyConfig benchConfig(int stream_count) {
     StreamConfig s;
     s.name = "s" + std::to_string(i);
     s.rank = i;
+    s.has_sensor_to_body = true;
+    s.sensor_to_body = sensorOf(i);
     c.streams.push_back(s);
   }
   return c;

@@ -54,9 +54,10 @@ int replayCommand(const std::vector<std::string>& args) {
     std::printf("faults: %d of %zu detected\n", detected, result.detections.size());
     if (result.followed_stream >= 0 && result.followed_ate_rmse_m &&
         result.median_stream_ate_rmse_m) {
-      std::printf("followed %s (ATE %.6f m) longest; median stream ATE %.6f m\n",
-                  result.streams[static_cast<std::size_t>(result.followed_stream)].name.c_str(),
-                  *result.followed_ate_rmse_m, *result.median_stream_ate_rmse_m);
+      std::printf(
+          "followed %s longest; the followed streams' ATE %.6f m, median stream ATE %.6f m\n",
+          result.streams[static_cast<std::size_t>(result.followed_stream)].name.c_str(),
+          *result.followed_ate_rmse_m, *result.median_stream_ate_rmse_m);
     }
     std::printf("wrote %s/{output.tum,events.csv,summary.json}\n", out_dir->c_str());
   }

@@ -53,7 +53,7 @@ std::string summaryJson(const ReplayConfig& config, const ReplayResult& r) {
        r.followed_stream >= 0
            ? nlohmann::json(r.streams[static_cast<std::size_t>(r.followed_stream)].name)
            : nlohmann::json(nullptr)},
-      {"followed_stream_ate_rmse_m", optional(r.followed_ate_rmse_m)},
+      {"followed_streams_ate_rmse_m", optional(r.followed_ate_rmse_m)},
       {"median_stream_ate_rmse_m", optional(r.median_stream_ate_rmse_m)},
   };
   j["streams"] = nlohmann::json::array();

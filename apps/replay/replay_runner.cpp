@@ -192,6 +192,7 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
 
   // Streams.
   const HeroState& final_state = logic.state();
+  std::vector<std::optional<PositionYawAlignment>> alignments(n);
   for (std::size_t i = 0; i < n; ++i) {
     StreamFigures f;
     f.name = config.resiliency.streams[i].name;
@@ -213,8 +214,11 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
           if (p.stamp_us >= r.output.front().stamp_us && p.stamp_us <= r.output.back().stamp_us)
             during.push_back(p);
         }
-        if (during.size() >= 3)
-          f.ate_over_output_m = ateRmse(during, inputs.ground_truth, kGtMaxGapUs).rmse_m;
+        if (during.size() >= 3) {
+          const AteResult ate = ateRmse(during, inputs.ground_truth, kGtMaxGapUs);
+          f.ate_over_output_m = ate.rmse_m;
+          alignments[i] = ate.alignment;
+        }
       }
     }
     if (i < inputs.files.size()) {
@@ -238,9 +242,21 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
          selected_s[i] > selected_s[static_cast<std::size_t>(r.followed_stream)]))
       r.followed_stream = static_cast<int>(i);
   }
-  if (r.followed_stream >= 0)
-    r.followed_ate_rmse_m =
-        r.streams[static_cast<std::size_t>(r.followed_stream)].ate_over_output_m;
+  // What the selection alone would have given: at each output pose, the error of the recording of
+  // the stream it followed then (each aligned as for its own ATE).
+  double sum2 = 0.0;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < r.output.size(); ++k) {
+    if (source[k] < 0 || !alignments[static_cast<std::size_t>(source[k])]) continue;
+    const auto i = static_cast<std::size_t>(source[k]);
+    const auto& recording = i < inputs.recordings.size() ? inputs.recordings[i] : inputs.streams[i];
+    const auto own = sampleTrajectory(recording, r.output[k].stamp_us, kGtMaxGapUs);
+    const auto gt = sampleTrajectory(inputs.ground_truth, r.output[k].stamp_us, kGtMaxGapUs);
+    if (!own || !gt) continue;
+    sum2 += (alignments[i]->apply(own->p) - gt->p).squaredNorm();
+    ++count;
+  }
+  if (count > 0) r.followed_ate_rmse_m = std::sqrt(sum2 / static_cast<double>(count));
   if (!ates.empty()) {
     std::sort(ates.begin(), ates.end());
     const std::size_t h = ates.size() / 2;

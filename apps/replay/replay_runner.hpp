@@ -84,8 +84,10 @@ struct ReplayResult {
   std::size_t anchor_steps = 0;
   int switches = 0;  // changes of the selected stream (not the first selection)
   int reinit_requests = 0;
-  // The stream selected longest and the median of the streams, by their recordings' ATE over the
-  // time the output spans (StreamFigures::ate_over_output_m): the output should be no worse.
+  // The stream selected longest. The followed streams' error: at each output pose, the error of the
+  // recording of the stream selected then, each aligned as for its own ATE over the output's span
+  // (what the selection alone would have given, before anchoring and consensus). The median of
+  // the streams' ATEs over that span. The output should be no worse than either.
   int followed_stream = -1;
   std::optional<double> followed_ate_rmse_m;
   std::optional<double> median_stream_ate_rmse_m;

@@ -1,5 +1,6 @@
 #include "estimation/checks/validity_check.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
@@ -10,6 +11,9 @@ bool isSymmetricPsd(const Eigen::Matrix<double, N, N>& m, double relative_tolera
   if (!m.allFinite()) return false;
   const double scale = std::max(m.cwiseAbs().maxCoeff(), 1e-300);
   if ((m - m.transpose()).cwiseAbs().maxCoeff() > relative_tolerance * scale) return false;
+  // A Cholesky factorisation that succeeds proves the matrix positive definite, at a fraction of
+  // an eigen-decomposition's cost; only the others (semi-definite or not PSD) need the eigenvalues.
+  if (Eigen::LLT<Eigen::Matrix<double, N, N>>(m).info() == Eigen::Success) return true;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eig(m, Eigen::EigenvaluesOnly);
   return eig.info() == Eigen::Success && eig.eigenvalues().minCoeff() >= -1e-9 * scale;
 }

@@ -26,8 +26,13 @@ RotationAlignmentResult RotationAlignment::solve(int min_pairs, double min_sprea
   const double n = pairs_;
   const Eigen::Vector3d mean_a = sum_a_ / n;
   const Eigen::Vector3d mean_b = sum_b_ / n;
-  const Eigen::Matrix3d h = sum_b_a_ / n - mean_b * mean_a.transpose();  // cov(b, a)
   const Eigen::Matrix3d cov_b = sum_b_b_ / n - mean_b * mean_b.transpose();
+  // The spread first (closed form, cheap): without it there is nothing to solve.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(cov_b, Eigen::EigenvaluesOnly);
+  r.spread_rad_s = std::sqrt(std::max(0.0, eig.eigenvalues()[1]));  // ascending: the middle one
+  if (pairs_ < min_pairs || r.spread_rad_s < min_spread_rad_s) return r;
+  const Eigen::Matrix3d h = sum_b_a_ / n - mean_b * mean_a.transpose();  // cov(b, a)
   const double var_a = sum_aa_ / n - mean_a.squaredNorm();
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Matrix3d u = svd.matrixU();
@@ -40,10 +45,7 @@ RotationAlignmentResult RotationAlignment::solve(int min_pairs, double min_sprea
   // Residual variance: E|a~ - R b~|^2 = var_a + tr(cov_b) - 2 tr(R cov(b, a)).
   const double res2 = var_a + cov_b.trace() - 2.0 * (rot * h).trace();
   r.residual_rad_s = std::sqrt(std::max(0.0, res2));
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov_b);
-  r.spread_rad_s = std::sqrt(std::max(0.0, eig.eigenvalues()[1]));  // ascending: the middle one
-  r.observable = pairs_ >= min_pairs && r.spread_rad_s >= min_spread_rad_s &&
-                 res2 <= max_residual_share * max_residual_share * std::max(var_a, 1e-12);
+  r.observable = res2 <= max_residual_share * max_residual_share * std::max(var_a, 1e-12);
   return r;
 }
 

@@ -30,13 +30,20 @@ void expressInBody(const SensorToBody& e, OdometrySample& s) {
   if (s.has_pose_cov) {
     // p_WB = p_WS + R_WS p_SB; a small sensor-frame rotation error dtheta_S moves it by
     // -R_WS [p_SB]x dtheta_S and is the body-frame error R_BS dtheta_S.
+    // With J = [I A; 0 R_BS], A = -R_WS [p_SB]x, the blocks of J P J^T:
     const Eigen::Vector3d p_sb = -(q_bs.conjugate() * p_bs);
-    Eigen::Matrix<double, 6, 6> j = Eigen::Matrix<double, 6, 6>::Zero();
-    j.topLeftCorner<3, 3>().setIdentity();
-    j.topRightCorner<3, 3>() = -q_ws.toRotationMatrix() * so3::skew(p_sb);
-    j.bottomRightCorner<3, 3>() = r_bs;
-    s.pose_cov = j * s.pose_cov * j.transpose();
-    s.pose_cov = 0.5 * (s.pose_cov + s.pose_cov.transpose());
+    const Eigen::Matrix3d a = -q_ws.toRotationMatrix() * so3::skew(p_sb);
+    const Eigen::Matrix3d ppp = s.pose_cov.topLeftCorner<3, 3>();
+    const Eigen::Matrix3d ppr = s.pose_cov.topRightCorner<3, 3>();
+    const Eigen::Matrix3d prr = s.pose_cov.bottomRightCorner<3, 3>();
+    const Eigen::Matrix3d ar = a * ppr.transpose();
+    const Eigen::Matrix3d pos = ppp + ar + ar.transpose() + a * prr * a.transpose();
+    const Eigen::Matrix3d cross = (ppr + a * prr) * r_bs.transpose();
+    s.pose_cov.topLeftCorner<3, 3>() = 0.5 * (pos + pos.transpose());
+    s.pose_cov.topRightCorner<3, 3>() = cross;
+    s.pose_cov.bottomLeftCorner<3, 3>() = cross.transpose();
+    const Eigen::Matrix3d rot = r_bs * prr * r_bs.transpose();
+    s.pose_cov.bottomRightCorner<3, 3>() = 0.5 * (rot + rot.transpose());
   }
 }
 
