@@ -105,6 +105,14 @@ FaultSpec parseFault(const std::string& file, const YAML::Node& n, const std::st
   return f;
 }
 
+// What a node holds, for "got ..." in a message: its text, or what kind of thing it is.
+std::string shown(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
 std::string resolve(const std::string& base, const std::string& p) {
   if (p.empty() || fs::path(p).is_absolute()) return p;
   return (fs::path(base) / p).lexically_normal().string();
@@ -149,13 +157,13 @@ ReplayConfig loadReplayConfig(const std::string& path, const std::optional<std::
       spec.read.format = estimation::trajectoryFormatFromName(v);
       if (!spec.read.format && v != "auto")
         fail(path, f,
-             "stream '" + name + "'.format: expected auto, tum or euroc_csv, got '" + v + "'");
+             "stream '" + name + "'.format: expected auto, tum or euroc_csv, got " + shown(f));
     }
     if (const YAML::Node u = s["time_unit"]) {
       const std::string v = u.IsScalar() ? u.Scalar() : std::string();
       spec.read.time_unit = estimation::timeUnitFromName(v);
       if (!spec.read.time_unit && v != "auto")
-        fail(path, u, "stream '" + name + "'.time_unit: expected auto, s or ns, got '" + v + "'");
+        fail(path, u, "stream '" + name + "'.time_unit: expected auto, s or ns, got " + shown(u));
     }
     if (const YAML::Node d = s["derive"])
       spec.derive = parseDerivedRecording(d, path, "stream '" + name + "'.derive", base);

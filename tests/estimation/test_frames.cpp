@@ -304,6 +304,26 @@ TEST(FrameChecks, WithoutAnImuTheMajorityOfAttitudesLevelsATiltedWorld) {
   EXPECT_LT(f.worst_up_error, 0.02);
 }
 
+TEST(FrameChecks, AnAttitudeThatCannotBeReconciledWithGravityFailsTheStream) {
+  // The stream's "world" turns at 0.2 rad/s about x: no constant rotation levels it.
+  ResiliencyConfig c = withImu({"wobbly"});
+  c.streams[0].has_sensor_to_body = true;  // its body frame is known: only the world is wrong
+  Flight f(c, {{}});
+  for (double t = 0.05; t <= 8.0; t += 0.05) {
+    f.publish[0].q_world = Eigen::Quaterniond(Eigen::AngleAxisd(0.2 * t, Eigen::Vector3d::UnitX()));
+    f.run(t);
+  }
+  bool failed = false;
+  for (const auto& e : f.events) {
+    failed |= e.kind == EventKind::CheckFailed && e.stream == "wobbly" &&
+              e.reason.find("frame: attitude cannot be reconciled with gravity") == 0;
+  }
+  EXPECT_TRUE(failed);
+  EXPECT_TRUE(f.hasFrameEvent("wobbly", "cannot be reconciled with gravity in 3 windows"));
+  EXPECT_EQ(f.logic.streamFrame(0).world, WorldFrameCheck::Unreconcilable);
+  EXPECT_EQ(f.ever_selected.count(0), 0u);
+}
+
 TEST(StartUp, TheSelectionWaitsForTheBestRankedStream) {
   ResiliencyConfig c = withImu({"best", "second"});
   c.streams[0].reinit.probation_s = 4.0;  // the best-ranked one turns Healthy 2 s later
