@@ -265,6 +265,9 @@ struct ResiliencyLogic::Impl {
   std::vector<char> body_known;
   TimeUs first_eligible_us = -1;  // the start-up window counts from the first selectable stream
   int best_rank = -1;             // the best rank of any pose stream
+  bool at_rest = false;           // setAtRest: on the ground, motors stopped
+  TimeUs dead_reckoning_since_us = -1;  // when the output last lost its position source
+  Eigen::Vector3d dead_reckoning_v0_world = Eigen::Vector3d::Zero();  // its velocity then
 };
 
 ResiliencyLogic::ResiliencyLogic(ResiliencyConfig config)
@@ -411,7 +414,9 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
       StreamRuntime& s = m.streams[static_cast<std::size_t>(f.stream)];
       s.history.reexpress(f.q_world, f.q_body);
       s.jump.restart();
-      s.frame_changed = true;
+      // The output re-anchors on the new frame only when it follows this stream now; a later
+      // switch anchors on the re-expressed history.
+      s.frame_changed = f.stream == m.selected;
       m.consensus.leave(f.stream);
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -568,17 +573,31 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
       m.state.stamp_us = f.stamp_us;
     } else if (!q.p && m.state.valid) {
       // Dead reckoning (flagged Bad); the transform manager follows it so that a stream selected
-      // again continues from here rather than from where the output last was. With a velocity
-      // source the position integrates its measured velocity (an error that grows linearly, and
-      // none while the vehicle stands still); without one, the filter's IMU-only position.
+      // again continues from here rather than from where the output last was. At rest on the
+      // ground the position is pinned and the velocity zero. Else, with a velocity source, the
+      // position integrates its measured velocity (an error that grows linearly, and none while
+      // the vehicle stands still); without one, the velocity it had when the position was lost
+      // decays to zero with dead_reckoning_decay_s: nothing measures it any more, the IMU-only
+      // velocity runs away with the accelerometer bias, and a vehicle that lost every velocity
+      // source is being brought to a stop, so the position moves at most v x decay time.
       const TimeUs stamp_us = std::max(m.state.stamp_us, f.stamp_us);
+      if (m.dead_reckoning_since_us < 0) {
+        m.dead_reckoning_since_us = stamp_us;
+        m.dead_reckoning_v0_world = m.state.q_world_body * m.state.v_body;
+      }
       m.state.q_world_body = f.q_world_body;
-      Eigen::Vector3d v_world = f.v_world;
-      if (velocity_src >= 0) {
+      Eigen::Vector3d v_world = Eigen::Vector3d::Zero();
+      const double dt_s = toSeconds(stamp_us - m.state.stamp_us);
+      if (m.at_rest) {
+        m.state.v_body.setZero();
+      } else if (velocity_src >= 0) {
         v_world = f.q_world_body * m.state.v_body;
-        m.state.p_world += v_world * toSeconds(stamp_us - m.state.stamp_us);
+        m.state.p_world += v_world * dt_s;
       } else {
-        m.state.p_world = f.p_world;
+        const double since_s = toSeconds(stamp_us - m.dead_reckoning_since_us);
+        v_world = m.dead_reckoning_v0_world * std::exp(-since_s / m.cfg.dead_reckoning_decay_s);
+        m.state.p_world += v_world * dt_s;
+        m.state.v_body = f.q_world_body.conjugate() * v_world;
       }
       m.state.stamp_us = stamp_us;
       m.tracked_us = stamp_us;
@@ -586,6 +605,7 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
     }
   }
 
+  if (q.p) m.dead_reckoning_since_us = -1;
   m.state.selected = m.selected;
   for (std::size_t i = 0; i < n; ++i) m.state.streams[i] = m.streams[i].sup.status();
   if (!m.state.valid) m.state.stamp_us = now_us;
@@ -595,6 +615,11 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
 const HeroState& ResiliencyLogic::state() const {
   return impl_->state;
 }
+void ResiliencyLogic::setAtRest(bool at_rest) {
+  impl_->at_rest = at_rest;
+  impl_->filter.setAtRest(at_rest);
+}
+
 const StreamFrame& ResiliencyLogic::streamFrame(int stream) const {
   return impl_->frames.frame(stream);
 }

@@ -37,6 +37,10 @@ class ResiliencyLogic {
   // with an event and never reach the output. Returns false when rejected.
   bool addOdometry(int stream, const OdometrySample& sample);
   void addImu(const ImuSample& sample);
+  // The vehicle stands on the ground with its motors stopped (the autopilot's landed state), or
+  // no longer does. While it does, the IMU filter takes zero-velocity updates and a dead-reckoned
+  // output keeps its position and reports zero velocity.
+  void setAtRest(bool at_rest);
 
   // Advances the logic to `now_us`: time-based checks, state machine, selection, output.
   const HeroState& update(TimeUs now_us);

@@ -162,6 +162,9 @@ struct ResiliencyConfig {
   // evaluates the streams' own poses.
   bool imu_rate_output = false;
   std::uint32_t consensus_min_jurors = 3;
+  // Without any velocity source, a dead-reckoned output's velocity decays to zero with this time
+  // constant (s) instead of being held.
+  double dead_reckoning_decay_s = 2.0;
   double correction_rate_m_s = 0.1;     // how fast a rewind's position correction is applied
   double correction_rate_rad_s = 0.05;  // and its attitude correction
   ConsistencySettings consistency;

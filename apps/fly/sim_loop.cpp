@@ -192,6 +192,9 @@ struct SimLoop::Impl {
     const controllers::ControlOutput out = controller.update(hero, sp, t, contact);
     wrench.thrust_n = out.thrust_n;
     wrench.torque_body_nm = out.torque_body_nm;
+    // Motors stopped: the vehicle stands on the ground (the controller disarms only once landed),
+    // as an autopilot's landed state tells the estimator onboard.
+    logic.setAtRest(!out.motors_armed);
   }
 
   FlyMission m;

@@ -54,6 +54,7 @@ PoseImuFilter::PoseImuFilter(const PoseImuFilterConfig& config)
     : config_(config), history_(historyCapacity(config)) {
   replay_.reserve(history_.capacity());
   requirePositive(config.max_imu_gap_s, "max_imu_gap_s");
+  requirePositive(config.zero_velocity_sigma_m_s, "zero_velocity_sigma_m_s");
   if (!std::isfinite(config.max_pose_delay_s) || config.max_pose_delay_s < 0.0) {
     throw std::invalid_argument("PoseImuFilterConfig.max_pose_delay_s must be >= 0 and finite");
   }
@@ -195,6 +196,7 @@ bool PoseImuFilter::processImu(const ImuSample& sample) {
     if (toSeconds(sample.stamp_us - out_.last_pose_stamp_us) > config_.gravity_update_after_s) {
       gravityUpdate(sample.accel_m_s2);
     }
+    if (at_rest_) zeroVelocityUpdate();
     refreshOutput();
   }
   return true;
@@ -417,6 +419,18 @@ void PoseImuFilter::gravityUpdate(const Eigen::Vector3d& accel_m_s2) {
   IKH.middleCols<3>(kTheta) -= K * H;
   P_ = (IKH * P_ * IKH.transpose() + sigma2 * K * K.transpose()).eval();
   inject(K * r);
+}
+
+void PoseImuFilter::zeroVelocityUpdate() {
+  // z = 0 = v + noise: H selects the velocity block.
+  const double sigma2 = config_.zero_velocity_sigma_m_s * config_.zero_velocity_sigma_m_s;
+  const Matrix15x3d PHt = P_.middleCols<3>(kV);
+  const Eigen::Matrix3d S = PHt.middleRows<3>(kV) + sigma2 * Eigen::Matrix3d::Identity();
+  const Matrix15x3d K = Eigen::LLT<Eigen::Matrix3d>(S).solve(PHt.transpose()).transpose();
+  Matrix15d IKH = Matrix15d::Identity();
+  IKH.middleCols<3>(kV) -= K;
+  P_ = (IKH * P_ * IKH.transpose() + sigma2 * K * K.transpose()).eval();
+  inject(K * (-v_));
 }
 
 void PoseImuFilter::inject(const Vector15d& dx) {

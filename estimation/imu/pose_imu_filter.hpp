@@ -60,6 +60,10 @@ struct PoseImuFilterConfig {
   double gravity_update_after_s = 0.5;
   double gravity_update_tolerance_m_s2 = 0.5;
   double gravity_update_sigma_m_s2 = 1.0;
+  // While the vehicle is at rest on the ground (setAtRest), every IMU sample is also a
+  // measurement of zero velocity with this sigma (a zero-velocity update): the velocity, and so
+  // the dead-reckoned position, stop drifting, and the accelerometer bias is learnt.
+  double zero_velocity_sigma_m_s = 0.1;
   // Low-pass time constant of the differentiated gyro that gives the angular acceleration.
   double angular_accel_time_constant_s = 0.05;
   // Odometry arrives late (its latency: tens of ms for VIO/LIO) while the IMU is current. A pose
@@ -123,6 +127,11 @@ class PoseImuFilter {
                   const Eigen::Quaterniond& q_odom_body, const Matrix6d& cov,
                   std::uint32_t reset_counter);
 
+  // The vehicle stands on the ground with its motors stopped (the autopilot's landed state), or
+  // no longer does. Applies from the next IMU sample on.
+  void setAtRest(bool at_rest) { at_rest_ = at_rest; }
+  bool atRest() const { return at_rest_; }
+
   bool initialized() const { return initialized_; }
   const Output& output() const { return out_; }
   // Why the last addImu/updatePose returned false (a static string), empty after a success.
@@ -137,6 +146,7 @@ class PoseImuFilter {
   // Re-anchors T_filter_odom so that the given odometry pose maps onto the current estimate.
   void reanchor(const Eigen::Vector3d& p_odom, const Eigen::Quaterniond& q_odom_body);
   void gravityUpdate(const Eigen::Vector3d& accel_m_s2);
+  void zeroVelocityUpdate();
   // Injects the error estimate into the nominal state and resets the error (Solà 6.2, 6.3).
   void inject(const Eigen::Matrix<double, 15, 1>& dx);
   void refreshOutput();
@@ -191,6 +201,7 @@ class PoseImuFilter {
   double gyro_bias_var_per_s_ = 0.0;
   bool initialized_ = false;
   bool has_imu_ = false;
+  bool at_rest_ = false;
   std::uint32_t reset_counter_ = 0;
   TimeUs state_us_ = 0;
   TimeUs last_imu_us_ = 0;

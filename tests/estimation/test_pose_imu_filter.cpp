@@ -379,4 +379,26 @@ TEST(PoseImuFilter, ConfigErrorsNameTheField) {
 }
 
 }  // namespace
+
+TEST(PoseImuFilter, AtRestZeroVelocityUpdatesStopTheImuOnlyDrift) {
+  // One pose, then 18 s of IMU alone with an accelerometer bias the poses never revealed: alone
+  // the filter's position runs away; at rest (landed, motors stopped) it stays put and the
+  // horizontal bias shows up in the estimate instead.
+  for (const bool at_rest : {false, true}) {
+    PoseImuFilter filter{PoseImuFilterConfig{}};
+    Scenario s;
+    s.accel_bias = Eigen::Vector3d(0.2, -0.1, 0.0);
+    filter.setAtRest(at_rest);
+    drive(filter, s, 18.5, 0.5);
+    const double moved = filter.output().p_world.norm();
+    RecordProperty(at_rest ? "moved_at_rest_m" : "moved_m", std::to_string(moved));
+    if (at_rest) {
+      EXPECT_LT(moved, 0.05);
+      EXPECT_LT(filter.output().v_world.norm(), 0.02);
+    } else {
+      EXPECT_GT(moved, 1.0);
+    }
+  }
+}
+
 }  // namespace hero::estimation

@@ -1,7 +1,8 @@
 // Dead reckoning while no stream is selected (docs/resiliency_logic.md, Continuity and The quality
-// vector): with a Healthy velocity source the position integrates its velocity, without one it is
-// the filter's IMU-only position; and with imu_rate_output, a stream selected again after such a
-// time is not replaced by the filter's drifted position before the filter has fused a pose again.
+// vector): with a Healthy velocity source the position integrates its velocity; without one the
+// velocity it had decays instead of being held; at rest on the ground (setAtRest) the position is
+// pinned; and with imu_rate_output, a stream selected again after such a time is not replaced by
+// the filter's drifted position before the filter has fused a pose again.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,7 +65,8 @@ struct Rig {
         OdometrySample s;
         s.stamp_us = t_us;
         s.fields = kPosition | kAttitude | kBodyVelocity | kAngularRate;
-        s.p_world = vio_origin + kRestPosition;
+        s.p_world = vio_origin + kRestPosition + vio_velocity * hero::toSeconds(t_us);
+        s.v_body = vio_velocity;  // level, heading along x: body = world
         s.reset_counter = vio_reset_counter;
         logic.addOdometry(vio, s);
       }
@@ -113,6 +115,7 @@ struct Rig {
   bool imu_publishing = true;
   std::uint32_t vio_reset_counter = 0;
   Eigen::Vector3d vio_origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vio_velocity = Eigen::Vector3d::Zero();  // world, constant
   Eigen::Vector3d flow_v_body = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
   HeroState last_good;  // the last state with p Good
@@ -169,15 +172,52 @@ TEST(ResiliencyDeadReckoning,
   EXPECT_LT(std::abs(moved.z()), 0.25);  // tilt well under 0.05 rad
 }
 
-TEST(ResiliencyDeadReckoning, WithoutAVelocitySourceThePositionIsTheFiltersImuOnlyPosition) {
+TEST(ResiliencyDeadReckoning, WithoutAVelocitySourceTheImuBiasDoesNotDriftThePosition) {
+  // Standing still when the last velocity source is lost: the IMU-only velocity would run away
+  // with the accelerometer bias (the filter's own position drifts metres); the output's does not.
   Rig rig(/*with_flow=*/false, /*imu_rate_output=*/false);
   ASSERT_NO_FATAL_FAILURE(rig.loseVio(kAccelBias, kBadFor));
   const HeroState& st = rig.logic.state();
   EXPECT_FALSE(st.quality.vxy);
   const Eigen::Vector3d moved = st.p_world - rig.at_loss.p_world;
   RecordProperty("moved_m", std::to_string(moved.norm()));
-  EXPECT_GT(moved.norm(), 0.5);  // the old path: the IMU bias drifts the position
-  EXPECT_GT(moved.x(), 0.0);     // along the bias
+  EXPECT_LT(moved.norm(), 0.05);
+}
+
+TEST(ResiliencyDeadReckoning, WithoutAVelocitySourceTheLastVelocityDecaysInsteadOfBeingHeld) {
+  // Flying at 1 m/s along x when the pose stream is lost (the IMU sees no acceleration): held,
+  // the output would fly on 10 m in 10 s; it decays with dead_reckoning_decay_s (2 s).
+  Rig rig(/*with_flow=*/false, /*imu_rate_output=*/false);
+  rig.vio_velocity = Eigen::Vector3d(1.0, 0.0, 0.0);
+  ASSERT_NO_FATAL_FAILURE(rig.loseVio(Eigen::Vector3d::Zero(), kBadFor));
+  const HeroState& st = rig.logic.state();
+  const Eigen::Vector3d moved = st.p_world - rig.at_loss.p_world;
+  RecordProperty("moved_x_m", std::to_string(moved.x()));
+  EXPECT_NEAR(moved.x(), 2.0, 0.3);  // 1 m/s x 2 s x (1 - e^-5)
+  EXPECT_LT(st.v_body.norm(), 0.05);
+}
+
+TEST(ResiliencyDeadReckoning, AtRestOnTheGroundThePositionIsPinned) {
+  // The pose stream is lost while the vehicle still moves at 1 m/s (a touchdown sliding on, say);
+  // once it reports being at rest on the ground, the dead-reckoned position stops at once and the
+  // velocity is zero — else it would coast on for another ~2 m.
+  for (const bool at_rest : {false, true}) {
+    Rig rig(/*with_flow=*/false, /*imu_rate_output=*/false);
+    rig.vio_velocity = Eigen::Vector3d(1.0, 0.0, 0.0);
+    ASSERT_NO_FATAL_FAILURE(rig.loseVio(Eigen::Vector3d::Zero(), 100'000));
+    rig.logic.setAtRest(at_rest);
+    const Eigen::Vector3d landed_at = rig.logic.state().p_world;
+    rig.run(rig.t_us + 18'000'000);
+    const HeroState& st = rig.logic.state();
+    const double moved = (st.p_world - landed_at).norm();
+    RecordProperty(at_rest ? "moved_at_rest_m" : "moved_not_at_rest_m", std::to_string(moved));
+    if (at_rest) {
+      EXPECT_LT(moved, 1e-9);
+      EXPECT_LT(st.v_body.norm(), 1e-9);
+    } else {
+      EXPECT_GT(moved, 1.5);
+    }
+  }
 }
 
 TEST(ResiliencyDeadReckoning, AStreamSelectedAgainAfterDeadReckoningContinuesWithoutASpike) {
