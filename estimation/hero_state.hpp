@@ -37,8 +37,9 @@ struct HeroState {
   // time without any): the pose at such a step moves exactly as its new source does.
   std::uint32_t reanchors = 0;
   // Times the position lost its tie to the one before: a stream selected again after more than
-  // 1 s in which nothing tracked the motion (no stream selected and no dead reckoning: no IMU, or
-  // the filter restarting after an IMU gap). Positions before and after a break are not
+  // 1 s in which nothing tracked the motion (no stream selected and no dead reckoning that tracks
+  // it: no IMU, the filter restarting after an IMU gap, or dead reckoning without a velocity
+  // source beyond dead_reckoning_decay_s, unless at rest). Positions before and after a break are not
   // comparable (a map built before it no longer fits); the output stays continuous only by
   // assumption.
   std::uint32_t frame_breaks = 0;

@@ -196,9 +196,10 @@ struct ResiliencyLogic::Impl {
     }
     // A return after a time in which nothing tracked the motion: the anchor is a guess.
     if (tm.lastAnchor() == TransformManager::Anchor::Predicted && tracked_us >= 0 &&
-        toSeconds(out.stamp_us - tracked_us) > kMaxUntrackedS) {
+        (untracked_gap || toSeconds(out.stamp_us - tracked_us) > kMaxUntrackedS)) {
       ++state.frame_breaks;
     }
+    untracked_gap = false;
     tracked_us = out.stamp_us;
     state.stamp_us = out.stamp_us;
     state.valid = true;
@@ -247,6 +248,9 @@ struct ResiliencyLogic::Impl {
   // The last time the output's motion was tracked (a selected stream's output, or dead reckoning);
   // -1 before the first output.
   TimeUs tracked_us = -1;
+  // Since the last output sample, more than kMaxUntrackedS passed with nothing tracking the motion
+  // (even if a velocity source tracks it again now).
+  bool untracked_gap = false;
   bool imu_seen = false;
   PoseImuFilter filter;
   bool inconsistent = false;
@@ -505,8 +509,10 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
   if (m.cfg.imu.enabled) {
     const bool ok = m.imu_seen && m.imu_health.evaluate(now_us).pass;
     if (ok != m.imu_ok) {
-      m.log.add(ResiliencyEvent{now_us, EventKind::ImuHealth, "imu", StreamState::Healthy,
-                                StreamState::Healthy,
+      // From and to say which way it went (the IMU has no state machine: Healthy and Failed).
+      const StreamState was = ok ? StreamState::Failed : StreamState::Healthy;
+      const StreamState is = ok ? StreamState::Healthy : StreamState::Failed;
+      m.log.add(ResiliencyEvent{now_us, EventKind::ImuHealth, "imu", was, is,
                                 ok ? "IMU good" : describe(m.imu_health.evaluate(now_us))});
       m.imu_ok = ok;
     }
@@ -600,7 +606,17 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
         m.state.v_body = f.q_world_body.conjugate() * v_world;
       }
       m.state.stamp_us = stamp_us;
-      m.tracked_us = stamp_us;
+      // The motion counts as tracked at rest, with a velocity source, and without one only while
+      // the decaying velocity still means something: a stream selected again after longer blind
+      // dead reckoning breaks the frame (HeroState::frame_breaks).
+      const bool blind =
+          !m.at_rest && velocity_src < 0 &&
+          toSeconds(stamp_us - m.dead_reckoning_since_us) > m.cfg.dead_reckoning_decay_s;
+      if (!blind) {
+        if (m.tracked_us >= 0 && toSeconds(stamp_us - m.tracked_us) > kMaxUntrackedS)
+          m.untracked_gap = true;
+        m.tracked_us = stamp_us;
+      }
       m.tm.follow(StampedPose{stamp_us, m.state.p_world, f.q_world_body}, v_world);
     }
   }

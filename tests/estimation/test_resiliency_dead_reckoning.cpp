@@ -276,3 +276,28 @@ TEST(ResiliencyDeadReckoning, AStreamBackAfterATimeWithNothingTrackingTheMotionB
   EXPECT_GE(bridged.logic.state().reanchors, 1u);
   EXPECT_EQ(bridged.logic.state().frame_breaks, 0u);
 }
+
+TEST(ResiliencyDeadReckoning, AStreamBackAfterLongBlindDeadReckoningBreaksTheFrame) {
+  // No velocity source, 10 s of dead reckoning on a decayed velocity: the position is a guess by
+  // then, so the re-initialised stream starts a new frame. Landed (at rest) it is not a guess.
+  for (const bool at_rest : {false, true}) {
+    Rig rig(/*with_flow=*/false, /*imu_rate_output=*/false);
+    ASSERT_NO_FATAL_FAILURE(rig.loseVio(Eigen::Vector3d::Zero(), 1'000'000));
+    rig.logic.setAtRest(at_rest);
+    rig.run(rig.t_us + 9'000'000);
+    rig.vio_publishing = true;
+    rig.vio_reset_counter = 1;
+    rig.vio_origin = Eigen::Vector3d(-30.0, 12.0, 2.0);
+    rig.run(rig.t_us + 5'000'000);
+    ASSERT_TRUE(rig.logic.state().quality.p);
+    EXPECT_EQ(rig.logic.state().frame_breaks, at_rest ? 0u : 1u) << "at rest: " << at_rest;
+  }
+  // A short blind stretch (within dead_reckoning_decay_s + 1 s) is bridged.
+  Rig rig(/*with_flow=*/false, /*imu_rate_output=*/false);
+  ASSERT_NO_FATAL_FAILURE(rig.loseVio(Eigen::Vector3d::Zero(), 1'500'000));
+  rig.vio_publishing = true;
+  rig.vio_reset_counter = 1;
+  rig.run(rig.t_us + 5'000'000);
+  ASSERT_TRUE(rig.logic.state().quality.p);
+  EXPECT_EQ(rig.logic.state().frame_breaks, 0u);
+}

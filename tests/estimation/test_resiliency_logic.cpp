@@ -286,6 +286,16 @@ TEST(ResiliencyLogic, ImuFailureMakesEveryFieldBad) {
   sc.run(5'500'000);
   EXPECT_EQ(sc.logic.state().quality, QualityVector{});
   EXPECT_GE(sc.count(EventKind::ImuHealth), 2);
+  // The rows say which way the IMU went: good at start (Failed -> Healthy), then bad.
+  std::vector<const ResiliencyEvent*> imu;
+  for (const auto& e : sc.events) {
+    if (e.kind == EventKind::ImuHealth) imu.push_back(&e);
+  }
+  ASSERT_GE(imu.size(), 2u);
+  EXPECT_EQ(imu[0]->from, StreamState::Failed);
+  EXPECT_EQ(imu[0]->to, StreamState::Healthy);
+  EXPECT_EQ(imu[1]->from, StreamState::Healthy);
+  EXPECT_EQ(imu[1]->to, StreamState::Failed);
 }
 
 TEST(ResiliencyLogic, QualityWeightedPrefersTheLowerCovarianceStream) {
