@@ -104,6 +104,7 @@ void validate(const ControllerParams& p) {
   requirePositive(al.touchdown_window_s, "attitude_land.touchdown_window_s");
   requirePositive(al.spin_down_s, "attitude_land.spin_down_s");
   requirePositive(al.touchdown_abort_dv_m_s, "attitude_land.touchdown_abort_dv_m_s");
+  requirePositive(al.max_up_dv_m_s, "attitude_land.max_up_dv_m_s");
 
   const OpenLoopLandParams& ol = p.open_loop_land;
   requirePositive(ol.descent_speed_m_s, "open_loop_land.descent_speed_m_s");

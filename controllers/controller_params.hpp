@@ -74,6 +74,12 @@ struct AttitudeLandParams {
   // During the spin-down the accelerometer-integrated vertical velocity must stay near zero (the
   // floor holds the vehicle); falling faster than descent_speed + this withdraws the touchdown.
   double touchdown_abort_dv_m_s = 0.3;
+  // The landing never makes the vehicle climb: upward acceleration (thrust above the learned
+  // hover thrust) is allowed only to brake a descent faster than descent_speed_m_s that a Good
+  // vertical velocity reported at the start, plus this much velocity change for the speed
+  // control's own overshoot. A vertical velocity that was Bad at the start (a failing stream's
+  // last value) is not trusted: the descent starts from 0.
+  double max_up_dv_m_s = 0.1;
 };
 
 // Open-loop landing (nothing trusted): thrust = hover - m * descent_accel until the descent speed

@@ -26,8 +26,9 @@ struct FlightController::Measured {
   bool valid = false;
   bool attitude_ok = false;  // q and omega finite, q unit-like
   bool position_ok = false;
-  bool velocity_ok = false;           // all of v_body
-  bool vertical_velocity_ok = false;  // at least the vertical: v_world.z is usable
+  bool velocity_ok = false;             // all of v_body
+  bool vertical_velocity_ok = false;    // at least the vertical: v_world.z is usable
+  bool vertical_velocity_good = false;  // and the quality vector vouches for it
   bool accel_ok = false;
   bool height_ok = false;
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
@@ -62,6 +63,7 @@ struct FlightController::Measured {
       v_world.z() = R(2, 2) * s.v_body.z();
     }
     vertical_velocity_ok = velocity_ok || (attitude_ok && std::isfinite(s.v_body.z()));
+    vertical_velocity_good = vertical_velocity_ok && s.quality.vz;
     accel_ok = attitude_ok && finite(s.a_body);
     if (accel_ok) a_world = R * s.a_body;
     if (std::isfinite(s.height_m)) {
@@ -141,8 +143,17 @@ void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now
   blend_from_thrust_n_ = last_thrust_n_;
   blend_start_us_ = now_us;
 
-  land_vz_est_m_s_ = last_vz_m_s_;
-  land_vz_ref_m_s_ = last_vz_m_s_;
+  // A landing starts from the last vertical velocity only while the quality vector still vouches
+  // for it: a stream that is failing may have put a wrong one in its last window.
+  const double vz0 = m.vertical_velocity_good ? last_vz_m_s_ : 0.0;
+  land_vz_est_m_s_ = vz0;
+  land_vz_ref_m_s_ = vz0;
+  land_up_dv_left_m_s_ = std::max(0.0, -params_.attitude_land.descent_speed_m_s - vz0) +
+                         params_.attitude_land.max_up_dv_m_s;
+  // Nor does the blend into a landing carry on a climb: it starts from the hover thrust at most.
+  if (mode == ControlMode::AttitudeLand) {
+    blend_from_thrust_n_ = std::min(blend_from_thrust_n_, hover_thrust_n_);
+  }
 }
 
 ControlOutput FlightController::update(const estimation::HeroState& state,
@@ -591,6 +602,11 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
     ++status_.touchdown_aborts;
     touchdown_.reset();
     land_vz_ref_m_s_ = land_vz_est_m_s_;
+    // Falling since the spin-down, as the accelerometer measured: braking that back to the
+    // descent speed is allowed, with room for the lag of the spun-down thrust; no more (an
+    // accelerometer bias would have it brake for ever, into a climb).
+    land_up_dv_left_m_s_ =
+        std::max(0.0, -p.descent_speed_m_s - land_vz_est_m_s_) + 3.0 * p.max_up_dv_m_s;
     blending_ = true;
     blend_from_thrust_n_ = last_thrust_n_;
     blend_start_us_ = now_us;
@@ -623,9 +639,14 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
   const Limits& lim = params_.limits;
   // The learned hover thrust replaces m g: a = a_ref + K (v_ref - v) + (hover / m - g).
   Eigen::Vector3d a_cmd = Eigen::Vector3d::Zero();
-  a_cmd.z() = std::clamp(a_ref + p.velocity_gain * (land_vz_ref_m_s_ - land_vz_est_m_s_),
-                         -lim.max_accel_down_m_s2, lim.max_accel_up_m_s2) +
-              hover_thrust_n_ / params_.vehicle.mass_kg - g;
+  double a_up = std::clamp(a_ref + p.velocity_gain * (land_vz_ref_m_s_ - land_vz_est_m_s_),
+                           -lim.max_accel_down_m_s2, lim.max_accel_up_m_s2);
+  if (a_up > 0.0 && dt_s > 0.0) {
+    // Never a climb: upward acceleration only within what is left of its velocity budget.
+    a_up = std::min(a_up, land_up_dv_left_m_s_ / dt_s);
+    land_up_dv_left_m_s_ -= a_up * dt_s;
+  }
+  a_cmd.z() = a_up + hover_thrust_n_ / params_.vehicle.mass_kg - g;
   if (std::isfinite(sp.acceleration_m_s2.x()) && std::isfinite(sp.acceleration_m_s2.y())) {
     a_cmd.head<2>() = headingToWorld(m.yaw_rad, sp.acceleration_m_s2.x(), sp.acceleration_m_s2.y());
   }

@@ -95,6 +95,7 @@ class FlightController {
   // Landings.
   double land_vz_est_m_s_ = 0.0;
   double land_vz_ref_m_s_ = 0.0;
+  double land_up_dv_left_m_s_ = 0.0;  // upward velocity change the landing may still command
   bool spinning_down_ = false;
   TimeUs spin_down_start_us_ = 0;
   double spin_down_from_n_ = 0.0;

@@ -355,6 +355,53 @@ TEST(FlightModes, AttitudeLandingFrom2mTouchesDownSoftlyAndSwitchesOff) {
   EXPECT_TRUE(b.s.landed);
 }
 
+// A vertical-velocity source that is failing reports -0.58 m/s while the vehicle holds its
+// height; then it is found out and the attitude landing takes over on the IMU alone. Started from
+// that -0.58 m/s, the landing "braked" into a 0.5 m/s climb up to the ceiling; it must not climb at
+// all, and still touch down softly.
+TEST(FlightModes, AttitudeLandingNeverClimbsOnAFailingStreamsLastVerticalVelocity) {
+  Bench b;
+  b.takeOffAndHover(2.0);
+  b.perceive = [](const sim::QuadrotorState& q) {
+    estimation::HeroState h = test::heroStateOf(q);
+    h.p_world.setConstant(std::numeric_limits<double>::quiet_NaN());
+    h.v_body = q.q_world_body.conjugate() * (q.v_world + Eigen::Vector3d(0.0, 0.0, -0.58));
+    return h;
+  };
+  ControlSetpoint hold;
+  hold.mode = ControlMode::AltitudeHold;
+  hold.height_m = 2.0;
+  b.run(hold, 0.2);
+  b.perceive = [](const sim::QuadrotorState& q) {
+    estimation::HeroState h = imuOnly(q, false);
+    h.quality = {false, false, false, false, true};
+    return h;
+  };
+  // The hold has already started the vehicle upwards (it believed it was sinking); from here on
+  // the landing may only slow that, never add to it.
+  const double entry_z = b.s.p_world.z();
+  const double entry_vz = b.s.v_world.z();
+  double highest = entry_z;
+  double fastest_up = entry_vz;
+  ControlSetpoint land;
+  land.mode = ControlMode::AttitudeLand;
+  b.run(land, 20.0, [&] {
+    highest = std::max(highest, b.s.p_world.z());
+    fastest_up = std::max(fastest_up, b.s.v_world.z());
+  });
+  ASSERT_FALSE(b.s.crash.has_value());
+  ASSERT_TRUE(b.s.last_touchdown.has_value());
+  std::printf(
+      "landing after a failing stream's -0.58 m/s: %.3f m/s up at entry, at most %.3f m/s "
+      "after, rose %.3f m, touchdown at %.3f m/s\n",
+      entry_vz, fastest_up, highest - entry_z, b.s.last_touchdown->vertical_speed_m_s);
+  // (what the motors' spin-down lag adds before the thrust is down to hover)
+  EXPECT_LT(fastest_up, std::max(entry_vz, 0.0) + 0.05);
+  EXPECT_LT(highest - entry_z, 0.15);
+  EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.5);
+  EXPECT_TRUE(b.fc.status().landed);
+}
+
 TEST(FlightModes, AttitudeLandingWithVibrationNoiseDetectsNoFalseTouchdown) {
   Bench b;
   b.takeOffAndHover(2.0);
