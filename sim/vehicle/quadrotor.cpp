@@ -196,9 +196,13 @@ void Quadrotor::applyFloor(const QuadrotorState& before, QuadrotorState& after,
   if (!world_.floor_height_m) return;
   const double rest_z =
       world_.floor_height_m(after.p_world.x(), after.p_world.y()) + params_.ground_clearance_m;
-  if (after.p_world.z() > rest_z) return;
+  if (after.p_world.z() > rest_z) {
+    after.air_height_m =
+        std::max(before.on_floor ? 0.0 : before.air_height_m, after.p_world.z() - rest_z);
+    return;
+  }
 
-  if (!before.on_floor) {
+  if (!before.on_floor && before.air_height_m >= kMinFlightHeightM) {
     // Vertical speed where the sub-step crossed the rest height, interpolated within the step.
     const double rest_z_before =
         world_.floor_height_m(before.p_world.x(), before.p_world.y()) + params_.ground_clearance_m;
@@ -214,6 +218,7 @@ void Quadrotor::applyFloor(const QuadrotorState& before, QuadrotorState& after,
   }
   // Inelastic, non-penetrating contact: the floor stops the downward motion where it is.
   after.on_floor = true;
+  after.air_height_m = 0.0;
   after.p_world.z() = rest_z;
   after.v_world.z() = std::max(after.v_world.z(), 0.0);
 

@@ -67,6 +67,10 @@ struct QuadrotorState {
 
   bool on_floor = false;  // in contact with the floor at the last sub-step
   bool landed = false;    // on the floor, at rest, thrust below the weight
+  // Highest above the floor's rest height since the vehicle last left it, m. A touchdown is one
+  // only after a flight of at least Quadrotor::kMinFlightHeightM: the millimetre hops of a
+  // spin-up or a settling gear are not touchdowns.
+  double air_height_m = 0.0;
   std::optional<Touchdown> last_touchdown;
   std::optional<Crash> crash;
 };
@@ -78,6 +82,9 @@ struct MotorCommand {
 
 class Quadrotor {
  public:
+  // A return to the floor after flying lower than this above it is not a touchdown.
+  static constexpr double kMinFlightHeightM = 0.02;
+
   // Throws std::invalid_argument when a parameter is out of range (see validate()).
   explicit Quadrotor(QuadrotorParams params, VehicleWorld world = {});
 

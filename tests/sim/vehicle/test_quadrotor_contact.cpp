@@ -2,6 +2,7 @@
 // speed, lift-off, and a wall collision that ends the run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -55,6 +56,38 @@ TEST(QuadrotorContact, ThrustJustBelowWeightStaysLandedAndAboveLiftsOff) {
   EXPECT_GT(s.v_world.z(), 0.0);
   EXPECT_FALSE(s.on_floor);
   EXPECT_FALSE(s.landed);
+}
+
+// Spinning up past the weight for a moment and back below it lifts the gear by millimetres: the
+// vehicle sits down again at about zero speed, which is no touchdown (hero explore used to list
+// such 0.00 m/s "touchdowns" at lift-off). A hop of a few centimetres is one.
+TEST(QuadrotorContact, AMillimetreHopAtLiftOffIsNoTouchdown) {
+  const QuadrotorParams params;
+  const Quadrotor quad(params, VehicleWorld{flatFloor(0.0), {}});
+  const auto hop = [&](int ticks_up) {
+    QuadrotorState s = quad.restingAt(0.0, 0.0);
+    const MotorCommand up{Eigen::Vector4d::Constant(speedForThrust(params, 1.3 * weight(params)))};
+    const MotorCommand down{
+        Eigen::Vector4d::Constant(speedForThrust(params, 0.8 * weight(params)))};
+    double highest = 0.0;
+    for (int i = 0; i < ticks_up; ++i) {
+      s = quad.step(s, up, kTickUs);
+      highest = std::max(highest, s.p_world.z() - params.ground_clearance_m);
+    }
+    for (int i = 0; i < 300; ++i) {
+      s = quad.step(s, down, kTickUs);
+      highest = std::max(highest, s.p_world.z() - params.ground_clearance_m);
+    }
+    EXPECT_TRUE(s.on_floor);
+    return std::make_pair(highest, s.last_touchdown.has_value());
+  };
+  const auto small = hop(8);
+  EXPECT_GT(small.first, 0.0005);
+  EXPECT_LT(small.first, Quadrotor::kMinFlightHeightM);
+  EXPECT_FALSE(small.second) << "a " << small.first << " m hop";
+  const auto big = hop(40);
+  EXPECT_GT(big.first, Quadrotor::kMinFlightHeightM);
+  EXPECT_TRUE(big.second) << "a " << big.first << " m hop";
 }
 
 TEST(QuadrotorContact, DescentAt04MsTouchesDownWithThatSpeedRecorded) {
