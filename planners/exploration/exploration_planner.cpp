@@ -74,6 +74,12 @@ void ExplorationPlanner::start(const Eigen::Vector3d& home_world, TimeUs now_us)
   skipped_.clear();
 }
 
+bool ExplorationPlanner::budgetCovers(TimeUs now_us, const Eigen::Vector3d& p_world) const {
+  if (params_.max_duration_s <= 0.0 || !started_) return true;
+  const double home_s = kDetourFactor * (home_world_ - p_world).norm() / params_.nominal_speed_m_s;
+  return toSeconds(now_us - start_us_) + home_s + params_.home_reserve_s < params_.max_duration_s;
+}
+
 void ExplorationPlanner::markUnreachable(const Eigen::Vector3d& target_world, TimeUs now_us) {
   skipped_.push_back({target_world, now_us + fromSeconds(params_.unreachable_forget_s)});
 }
@@ -113,7 +119,9 @@ ExplorationDecision ExplorationPlanner::next(TimeUs now_us, const Eigen::Vector3
                               : kDetourFactor * (home_world_ - p_world).norm();
     const double needed_s = home_m / params_.nominal_speed_m_s + params_.home_reserve_s;
     const double elapsed_s = toSeconds(now_us - start_us_);
-    if (elapsed_s + needed_s >= params_.max_duration_s) {
+    // (budgetCovers too: the test a leg in flight is cut short by, so that a cut leg is not
+    // followed by another frontier)
+    if (elapsed_s + needed_s >= params_.max_duration_s || !budgetCovers(now_us, p_world)) {
       return goHome("time budget: " + std::to_string(elapsed_s) + " s flown, " +
                         std::to_string(needed_s) + " s needed home, budget " +
                         std::to_string(params_.max_duration_s) + " s",
@@ -143,7 +151,8 @@ ExplorationDecision ExplorationPlanner::next(TimeUs now_us, const Eigen::Vector3
             [](const Candidate& a, const Candidate& b) { return a.estimate > b.estimate; });
 
   // Plan to the most promising candidates until candidates_planned have a path, or the next one's
-  // straight-line estimate cannot beat the best planned utility (a path is never shorter).
+  // straight-line estimate cannot beat the best planned utility (a path is never shorter). (A leg
+  // need not fit the time budget whole: the mobility stack cuts it short, budgetCovers.)
   int solved = 0;
   bool found = false;
   for (const Candidate& c : candidates) {

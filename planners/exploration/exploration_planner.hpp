@@ -35,7 +35,10 @@ struct ExplorationParams {
   // How many of the best straight-line-ranked viewpoints get a planned path per decision (>= 1).
   int candidates_planned = 4;
   // Exploration budget from start(): 0 = none. The vehicle turns home when the time left would not
-  // cover the flight home (its planned length at nominal_speed_m_s) plus home_reserve_s.
+  // cover the flight home (its planned length at nominal_speed_m_s, or the straight line x 1.5)
+  // plus home_reserve_s; and a leg in flight is cut short once the time left no longer covers the
+  // flight home from where the vehicle is (budgetCovers, which the mobility stack checks every
+  // step of a frontier leg).
   double max_duration_s = 0.0;
   double nominal_speed_m_s = 0.5;  // > 0
   double home_reserve_s = 30.0;    // >= 0
@@ -85,6 +88,10 @@ class ExplorationPlanner {
                            std::span<const maps::FrontierCluster> clusters,
                            const maps::CollisionWorld& world,
                            double battery_fraction = std::nan(""));
+
+  // Whether the time budget still covers the flight home from p_world (straight line x 1.5 at
+  // nominal_speed_m_s) plus home_reserve_s; always true without a budget. For a leg in flight.
+  bool budgetCovers(TimeUs now_us, const Eigen::Vector3d& p_world) const;
 
   // The navigator failed to reach target_world: skip it (and its surroundings) for a while.
   void markUnreachable(const Eigen::Vector3d& target_world, TimeUs now_us);

@@ -572,6 +572,15 @@ ControlSetpoint MobilityStack::stepExplore(Command& c, TimeUs now_us,
     }
   }
 
+  // The budget is checked while a frontier leg is flown, not only when it is chosen: once the
+  // time left no longer covers the flight home from here, the leg ends and the next decision
+  // turns home.
+  if (!leg_home_ && !exploration_.budgetCovers(now_us, p)) {
+    leg_.active = false;
+    stats_.last_reason = "time budget: the frontier leg is cut short to fly home";
+    c.hold = positionHold(p, yawOf(state));
+    return c.hold;
+  }
   ControlSetpoint sp;
   switch (advanceLeg(now_us, p, sp)) {
     case LegResult::Flying:

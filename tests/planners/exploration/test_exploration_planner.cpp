@@ -101,13 +101,30 @@ TEST(ExplorationPlanner, TurnsHomeWhenTheTimeLeftOnlyCoversTheFlightHome) {
   params.home_reserve_s = 30.0;
   ExplorationPlanner p = planner(params);
   p.start({2.0, 0.0, 1.4}, 0);
-  // 5 m home at 0.5 m/s + 30 s reserve = 40 s: at 50 s flown there is time, at 61 s not.
+  // 5 m home at 0.5 m/s + 30 s reserve = 40 s planned, 45 s as the straight line x 1.5: at 50 s
+  // flown there is time, at 56 s not.
   EXPECT_EQ(p.next(50'000'000, e.vehicle, e.clusters, *e.world).kind, Kind::Frontier);
-  const ExplorationDecision d = p.next(61'000'000, e.vehicle, e.clusters, *e.world);
+  const ExplorationDecision d = p.next(56'000'000, e.vehicle, e.clusters, *e.world);
   ASSERT_EQ(d.kind, Kind::ReturnHome);
   EXPECT_TRUE(d.target_world.isApprox(Vector3d(2.0, 0.0, 1.4)));
   EXPECT_EQ(d.plan.status, PlanStatus::Solved);
   EXPECT_THAT(d.reason, HasSubstr("time budget"));
+}
+
+// A leg in flight is checked too: the budget covers the flight home from where the vehicle is
+// (straight line x 1.5 at the nominal speed, plus the reserve) or the leg is cut short.
+TEST(ExplorationPlanner, TheBudgetCoversTheFlightHomeFromWhereTheVehicleIs) {
+  ExplorationParams params;
+  params.max_duration_s = 100.0;
+  params.nominal_speed_m_s = 0.5;
+  params.home_reserve_s = 30.0;
+  ExplorationPlanner p = planner(params);
+  EXPECT_TRUE(p.budgetCovers(0, Vector3d(50.0, 0.0, 1.4))) << "not started: no budget yet";
+  p.start({2.0, 0.0, 1.4}, 0);
+  // 10 m out: 1.5 x 10 m / 0.5 m/s = 30 s home + 30 s reserve = 60 s.
+  EXPECT_TRUE(p.budgetCovers(39'000'000, Vector3d(12.0, 0.0, 1.4)));
+  EXPECT_FALSE(p.budgetCovers(41'000'000, Vector3d(12.0, 0.0, 1.4)));
+  EXPECT_TRUE(planner().budgetCovers(1'000'000'000, Vector3d(99.0, 0.0, 1.4))) << "no budget";
 }
 
 TEST(ExplorationPlanner, TurnsHomeOnALowBattery) {
