@@ -108,6 +108,25 @@ std::string endpointProblem(const maps::CollisionWorld& world, const Eigen::Vect
   return "";
 }
 
+// The free state nearest to p within radius_m: shells of step_m, 26 directions each (the cube's
+// faces, edges and corners), nearest shell first.
+std::optional<Eigen::Vector3d> nearestFreeState(const maps::CollisionWorld& world,
+                                                const Eigen::Vector3d& p, double radius_m,
+                                                double step_m) {
+  for (double r = step_m; r <= radius_m + 1e-9; r += step_m) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const Eigen::Vector3d q = p + r * Eigen::Vector3d(dx, dy, dz).normalized();
+          if (world.inBounds(q) && world.stateFree(q)) return q;
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 bool pathFree(const maps::CollisionWorld& world, const std::vector<Eigen::Vector3d>& path,
               double resolution_m) {
   return path.size() >= 2 && !world.firstInvalidSegment(path, 0, resolution_m).has_value();
@@ -156,6 +175,8 @@ void validate(const GlobalPlannerParams& params) {
   requireRange(params.validity_resolution_m, 0.0, 1e3, true, "validity_resolution_m",
                "finite and > 0 m");
   requireRange(params.range_m, 0.0, 1e6, true, "range_m", "finite and > 0 m");
+  requireRange(params.start_recovery_radius_m, 0.0, 10.0, false, "start_recovery_radius_m",
+               "in [0, 10] m");
 }
 
 std::string_view toString(PlanStatus status) {
@@ -179,6 +200,33 @@ GlobalPlanner::GlobalPlanner(const GlobalPlannerParams& params) : params_(params
 
 GlobalPlan GlobalPlanner::plan(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
                                const Eigen::Vector3d& goal) const {
+  GlobalPlan direct = planFrom(world, start, goal);
+  if (direct.status != PlanStatus::StartInvalid || params_.start_recovery_radius_m <= 0.0 ||
+      !start.allFinite() || !world.inBounds(start)) {
+    return direct;
+  }
+  const std::optional<Eigen::Vector3d> free = nearestFreeState(
+      world, start, params_.start_recovery_radius_m, params_.validity_resolution_m);
+  if (!free) {
+    direct.reason += "; no free state within " + std::to_string(params_.start_recovery_radius_m) +
+                     " m to back off to";
+    return direct;
+  }
+  GlobalPlan recovered = planFrom(world, *free, goal);
+  recovered.planning_time_s += direct.planning_time_s;
+  if (recovered.status != PlanStatus::Solved) {
+    recovered.reason = "after backing off to " + where(*free) + ": " + recovered.reason;
+    return recovered;
+  }
+  recovered.waypoints_m.insert(recovered.waypoints_m.begin(), start);
+  fillGeometry(recovered);
+  recovered.reason = "start " + where(start) + " too close to rock or unknown space: backed off " +
+                     std::to_string((*free - start).norm()) + " m to " + where(*free);
+  return recovered;
+}
+
+GlobalPlan GlobalPlanner::planFrom(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
+                                   const Eigen::Vector3d& goal) const {
   using Clock = std::chrono::steady_clock;
   const Clock::time_point t0 = Clock::now();
   GlobalPlan result;

@@ -49,6 +49,11 @@ struct GlobalPlannerParams {
   bool simplify = true;         // reduceVertices + shortcutPath on any algorithm's path
   bool smooth_bspline = false;  // also smoothBSpline (more vertices, rounder corners)
   std::uint32_t seed = 1;       // per-plan sampler and simplifier seed
+  // A start the collision world refuses (too close to rock or to unknown space, where a vehicle
+  // that got there may well be) is recovered: the plan begins with a short back-off to the nearest
+  // free state within this distance (m, >= 0; 0: no recovery, StartInvalid as before). The
+  // back-off segment itself is not checked: it stays within the vehicle's own clearance.
+  double start_recovery_radius_m = 0.6;
 };
 
 // Throws std::invalid_argument naming the field and the expected range.
@@ -82,7 +87,9 @@ class GlobalPlanner {
   const GlobalPlannerParams& params() const { return params_; }
 
   // Plans from start to goal in `world` (bounds: world.bounds()). Never throws for unreachable or
-  // invalid positions: the status says what happened.
+  // invalid positions: the status says what happened. A start recovered by a back-off
+  // (start_recovery_radius_m) is Solved with the back-off as the first segment and a reason that
+  // says so.
   GlobalPlan plan(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
                   const Eigen::Vector3d& goal) const;
 
@@ -93,6 +100,9 @@ class GlobalPlanner {
                                                  std::size_t from_index) const;
 
  private:
+  GlobalPlan planFrom(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
+                      const Eigen::Vector3d& goal) const;
+
   GlobalPlannerParams params_;
 };
 

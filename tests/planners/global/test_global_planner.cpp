@@ -168,17 +168,46 @@ TEST(GlobalPlanner, AnUnreachableGoalEndsAsNoPathWithinTheBudget) {
 
 TEST(GlobalPlanner, InvalidStartsAndGoalsAreReportedAsSuch) {
   const maps::CollisionWorld world(tunnelMap(), {});
-  const GlobalPlanner planner;
+  GlobalPlannerParams no_recovery;
+  no_recovery.start_recovery_radius_m = 0.0;
+  const GlobalPlanner planner(no_recovery);
   const Eigen::Vector3d in_rock(10.0, 2.3, 1.5), near_wall(10.0, 1.7, 1.5);
   const Eigen::Vector3d outside(10.0, 0.0, 100.0), nan(NAN, 0.0, 1.5);
   EXPECT_EQ(planner.plan(world, in_rock, kGoalPastBend).status, PlanStatus::StartInvalid);
   EXPECT_EQ(planner.plan(world, near_wall, kGoalPastBend).status, PlanStatus::StartInvalid);
+  // With the default recovery, the rock (0.3 m into the wall) stays invalid: no free state is
+  // within 0.6 m of it.
+  const GlobalPlan rock = GlobalPlanner{}.plan(world, in_rock, kGoalPastBend);
+  EXPECT_EQ(rock.status, PlanStatus::StartInvalid);
+  EXPECT_NE(rock.reason.find("no free state within"), std::string::npos) << rock.reason;
   EXPECT_EQ(planner.plan(world, nan, kGoalPastBend).status, PlanStatus::StartInvalid);
   EXPECT_EQ(planner.plan(world, kStart, in_rock).status, PlanStatus::GoalInvalid);
   const GlobalPlan out = planner.plan(world, kStart, outside);
   EXPECT_EQ(out.status, PlanStatus::GoalInvalid);
   EXPECT_NE(out.reason.find("outside the planning bounds"), std::string::npos) << out.reason;
   EXPECT_EQ(toString(out.status), "GoalInvalid");
+}
+
+// A vehicle hovering 0.3 m from the wall, inside the collision world's clearance (where a wall
+// follower or a drift can leave it): the plan backs off to the nearest free state first instead of
+// refusing the start (a junction in mine_entrance: "start ... is in collision (or too close to
+// unknown space)", and the mission landed 59 m from home).
+TEST(GlobalPlanner, AStartTooCloseToTheWallIsRecoveredByAShortBackOff) {
+  const maps::CollisionWorld world(tunnelMap(), {});
+  const Eigen::Vector3d near_wall(10.0, 1.7, 1.5);
+  ASSERT_FALSE(world.stateFree(near_wall));
+  const GlobalPlan plan = GlobalPlanner{}.plan(world, near_wall, kGoalPastBend);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  ASSERT_GE(plan.waypoints_m.size(), 3u);
+  EXPECT_TRUE(plan.waypoints_m.front().isApprox(near_wall));
+  const Eigen::Vector3d backed_off = plan.waypoints_m[1];
+  EXPECT_TRUE(world.stateFree(backed_off));
+  EXPECT_LE((backed_off - near_wall).norm(), 0.6 + 1e-9);
+  EXPECT_LT(backed_off.y(), near_wall.y()) << "away from the wall";
+  EXPECT_NE(plan.reason.find("backed off"), std::string::npos) << plan.reason;
+  // From the free state on, the path is free as any other.
+  const std::vector<Eigen::Vector3d> rest(plan.waypoints_m.begin() + 1, plan.waypoints_m.end());
+  EXPECT_FALSE(world.firstInvalidSegment(rest, 0, 0.05).has_value());
 }
 
 TEST(GlobalPlanner, AnObstacleAddedOnThePathIsReportedByThePathCheck) {
