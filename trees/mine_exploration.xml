@@ -10,7 +10,7 @@
   <BehaviorTree ID="MineExploration">
     <Sequence name="Mission">
       <Script name="Parameters"
-              code="land_after_msec := 3000; reentry_hold_msec := 1000; takeoff_hold_msec := 5000; quality_timeout_msec := 300000; settle_msec := 10000; landed_timeout_msec := 30000; max_recoveries := 3; takeoff_height_m := 1.5; wall_speed_m_s := 0.5; recoveries := 0; must_land := false; mission_done := false; exploration_failed := false"/>
+              code="land_after_msec := 3000; reentry_hold_msec := 1000; takeoff_hold_msec := 5000; quality_timeout_msec := 300000; settle_msec := 10000; landed_timeout_msec := 30000; max_recoveries := 3; takeoff_height_m := 1.5; wall_speed_m_s := 0.5; home_attempts := 3; home_retry_msec := 2000; recoveries := 0; must_land := false; mission_done := false; exploration_failed := false; home_failed := false"/>
       <Fallback name="FlyOrStop">
         <!-- One sortie per cycle: it succeeds after a recovery (fly again) and fails when the
              mission is over (done, or landed for good). -->
@@ -22,7 +22,8 @@
             <SubTree ID="Recover" _autoremap="true"/>
           </Sequence>
         </Repeat>
-        <ScriptCondition name="MissionDone" code="mission_done"/>
+        <!-- SUCCESS means explored, home and landed: a mission that could not get home fails. -->
+        <ScriptCondition name="MissionDone" code="mission_done &amp;&amp; !home_failed"/>
       </Fallback>
     </Sequence>
   </BehaviorTree>
@@ -102,7 +103,9 @@
   </BehaviorTree>
 
   <!-- Explore until nothing is left, go home, land there. The map and frontiers survive
-       landings, so a resumed sortie continues where the last one stopped. -->
+       landings, so a resumed sortie continues where the last one stopped. A failed flight home
+       is tried again home_attempts times, home_retry_msec apart (holding where it is); then the
+       vehicle lands where it is, and the mission is reported failed (home_failed). -->
   <BehaviorTree ID="Explore">
     <Sequence name="ExploreThenHome">
       <Fallback name="ExploreUntilDone">
@@ -111,11 +114,24 @@
         <Script name="NoFrontierReachable" code="exploration_failed = true"/>
       </Fallback>
       <Fallback name="HomeOrHere">
-        <ReturnHome/>
-        <AlwaysSuccess name="LandWhereItIs"/>
+        <RetryUntilSuccessful name="HomeAttempts" num_attempts="{home_attempts}">
+          <Fallback name="HomeOrWait">
+            <ReturnHome/>
+            <ForceFailure name="HomeFailed">
+              <Sleep name="BeforeNextHomeAttempt" msec="{home_retry_msec}"/>
+            </ForceFailure>
+          </Fallback>
+        </RetryUntilSuccessful>
+        <Script name="HomeNotReached" code="home_failed = true"/>
       </Fallback>
       <Script name="MissionComplete" code="mission_done = true"/>
-      <AttitudeLand name="LandAtHome"/>
+      <Fallback name="LandHomeOrHere">
+        <Sequence name="AtHome">
+          <ScriptCondition name="HomeReached" code="!home_failed"/>
+          <AttitudeLand name="LandAtHome"/>
+        </Sequence>
+        <AttitudeLand name="LandAwayFromHome"/>
+      </Fallback>
     </Sequence>
   </BehaviorTree>
 

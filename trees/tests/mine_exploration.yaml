@@ -361,6 +361,57 @@ scenarios:
       - tick
       - expect: {root: SUCCESS, blackboard: {recoveries: 0}}
 
+  - name: home cannot be reached - tried three times 2 s apart, then it lands where it is and the mission fails
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - set: {svc_explore: success, svc_exploration_done: true}
+      - tick
+      - expect: {running_only: [ReturnHome]}
+      - set: {svc_return_home: failure}
+      - tick
+      - expect: {running_only: [BeforeNextHomeAttempt], blackboard: {home_failed: false}}
+      - advance_ms: 2000
+      - tick
+      - expect: {running_only: [BeforeNextHomeAttempt]}
+      - advance_ms: 2000
+      - tick
+      - expect: {running_only: [BeforeNextHomeAttempt]}
+      - advance_ms: 2000
+      - tick
+      - expect: {running_only: [LandAwayFromHome], blackboard: {home_failed: true, mission_done: true}}
+      - set: {svc_landed: true}
+      - tick
+      - expect: {root: FAILURE}
+
+  - name: home reached on the second attempt - it lands at home and the mission succeeds
+    steps:
+      - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
+      - tick
+      - advance_ms: 5000
+      - tick
+      - set: {svc_takeoff: success, svc_landed: false}
+      - tick
+      - set: {svc_explore: success, svc_exploration_done: true}
+      - tick
+      - set: {svc_return_home: failure}
+      - tick
+      - expect: {running_only: [BeforeNextHomeAttempt]}
+      - set: {svc_return_home: running}
+      - advance_ms: 2000
+      - tick
+      - expect: {running_only: [ReturnHome]}
+      - set: {svc_return_home: success}
+      - tick
+      - expect: {running_only: [LandAtHome], blackboard: {home_failed: false}}
+      - set: {svc_landed: true}
+      - tick
+      - expect: {root: SUCCESS}
+
   - name: no reachable frontier - it goes home and ends the mission
     steps:
       - set: {quality_p: true, quality_gpz: true, quality_vxy: true, quality_vz: true, quality_att: true, svc_landed: true}
