@@ -170,6 +170,7 @@ void MobilityStack::setHome(const Eigen::Vector3d& home_world) {
     throw std::invalid_argument("MobilityStack::setHome: home_world must be finite");
   }
   home_ = home_world;
+  home_lost_ = false;
 }
 
 CommandId MobilityStack::GlobalImpl::explore() {
@@ -290,6 +291,7 @@ void MobilityStack::startNewMap() {
   tracker_ = maps::FrontierTracker(params_.frontiers);
   exploration_ = ExplorationPlanner(params_.exploration, GlobalPlanner(params_.global));
   exploration_done_ = false;
+  home_lost_ = home_lost_ || home_.has_value();
   home_.reset();
   leg_ = Leg{};
   Command& global = command(Service::Global);
@@ -473,10 +475,12 @@ ControlSetpoint MobilityStack::stepGlobal(Command& c, TimeUs now_us,
       finish(c, CommandStatus::Failed, "no Good position to navigate from");
       return c.hold;
     }
-    if (!home_ && c.kind != Kind::ReturnHome) home_ = p;  // where the Global mission starts
+    // Where the Global mission starts, unless a frame break lost the real one.
+    if (!home_ && !home_lost_ && c.kind != Kind::ReturnHome) home_ = p;
     if (c.kind == Kind::ReturnHome) {
       if (!home_) {
-        finish(c, CommandStatus::Failed, "no home known");
+        finish(c, CommandStatus::Failed,
+               home_lost_ ? "home was lost when HeRO's position frame broke" : "no home known");
         return c.hold;
       }
       c.goal = *home_;
@@ -521,10 +525,11 @@ ControlSetpoint MobilityStack::stepExplore(Command& c, TimeUs now_us,
       finish(c, CommandStatus::Failed, "no Good position to explore from");
       return c.hold;
     }
-    if (!home_) home_ = p;  // where the Global mission starts
+    if (!home_ && !home_lost_) home_ = p;  // where the Global mission starts
     if (!exploration_.started()) {
       if (!exploration_start_us_) exploration_start_us_ = now_us;
-      exploration_.start(*home_, *exploration_start_us_);
+      // With the home lost, the budget is reckoned from here (the flight home cannot be).
+      exploration_.start(home_ ? *home_ : p, *exploration_start_us_);
     }
     if (exploration_done_) {
       finish(c, CommandStatus::Succeeded, "exploration already done");
@@ -553,6 +558,11 @@ ControlSetpoint MobilityStack::stepExplore(Command& c, TimeUs now_us,
         break;
       case ExplorationDecision::Kind::ReturnHome:
         exploration_done_ = true;  // the budget is spent
+        if (!home_) {
+          finish(c, CommandStatus::Failed,
+                 "time to go home, but home was lost when HeRO's position frame broke");
+          return c.hold;
+        }
         leg_home_ = true;
         leg_target_ = d.target_world;
         if (d.plan.status == PlanStatus::Solved) {

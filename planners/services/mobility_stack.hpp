@@ -284,6 +284,9 @@ class MobilityStack {
   std::optional<TimeUs> exploration_start_us_;
   bool landed_ = true;
   std::optional<Eigen::Vector3d> home_;
+  // A frame break dropped the home: where the vehicle takes off again is not home, so the next
+  // Global mission does not take it for one and a return home fails (until setHome).
+  bool home_lost_ = false;
   MobilityStackStats stats_;
 };
 

@@ -133,6 +133,37 @@ TEST(ExploreDust, LandsThreeSecondsAfterLosingGlobalRecoversAndResumesOnTheKeptM
 
 // Blast after blast: every sortie ends in a fail-safe landing; after max_recoveries (3) the tree
 // lands for good and fails, and never takes off a fifth time.
+// The lamps fail mine-wide for 40 s (missions/explore/mine_entrance_darkness.yaml): the VIO and
+// the flow go blind together, only the IMU is left, and the tree lands on attitude at once. On the
+// floor the estimate stays where it landed (motors stopped: zero-velocity updates, no dead
+// reckoning away). The blind descent broke the position frame: when the light is back the vehicle
+// takes off on a new map, cannot know where home is, lands where it is and reports FAILURE — never
+// SUCCESS away from home.
+TEST(ExploreDarkness, LandsAtOnceStaysPutAndNeverCallsAnywhereHome) {
+  const ExploreMission m = loadExploreMission(kDir + "/mine_entrance_darkness.yaml");
+  const ExploreResult r = flownWithoutACrash(m);
+  EXPECT_EQ(r.tree_status, "FAILURE");
+  EXPECT_EQ(r.frame_breaks, 1u);
+  ASSERT_FALSE(r.actions.empty());
+  EXPECT_EQ(r.actions.back().name, "LandAwayFromHome");
+  EXPECT_TRUE(spansOf(r, "ReturnHome").size() >= 3u) << "three attempts";
+  for (const sim::Touchdown& t : r.touchdowns) EXPECT_LT(t.vertical_speed_m_s, 0.5);
+  // The fail-safe landing began within half a second of the lamps going out (30 s).
+  const auto landings = spansOf(r, "AttitudeLand");
+  ASSERT_GE(landings.size(), 2u);
+  EXPECT_NEAR(landings[0]->start_s, 30.0, 0.5);
+  // On the floor in the dark, the estimate did not move.
+  std::optional<Eigen::Vector3d> landed_at;
+  double moved = 0.0;
+  for (const ExploreRow& row : r.rows) {
+    if (row.t_s < landings[0]->end_s + 1.0 || row.t_s > 70.0 || !row.on_floor) continue;
+    if (!landed_at) landed_at = row.p_est;
+    moved = std::max(moved, (row.p_est - *landed_at).norm());
+  }
+  ASSERT_TRUE(landed_at.has_value());
+  EXPECT_LT(moved, 0.05);
+}
+
 TEST(ExploreRepeatedDust, RetriesAreBoundedAndTheTreeLandsForGood) {
   std::string text = fly::readMissionFile(kDir + "/mine_entrance_dust.yaml");
   const std::string blast = "    - name: blast";

@@ -518,6 +518,17 @@ TEST(MobilityStack, AFrameBreakDropsTheMapAndHomeAndFailsTheRunningNavigation) {
   f.run(5, [] { return false; });
   EXPECT_EQ(f.stack.stats().map_restarts, 1u);
   EXPECT_GT(f.stack.map().counts().free_voxels, 0u);
+
+  // Where the next navigation starts is not home: a return home fails and says why (the tree then
+  // lands where it is and reports the mission failed), instead of "returning" to that point.
+  const CommandId again = f.stack.global().navigateTo({8.0, 0.0, 1.4});
+  f.run(5, [] { return false; });
+  EXPECT_FALSE(f.stack.home().has_value());
+  f.stack.global().stop(again);
+  const CommandId home = f.stack.global().returnHome();
+  f.tick();
+  EXPECT_EQ(f.stack.global().status(home), CommandStatus::Failed);
+  EXPECT_THAT(f.stack.stats().last_reason, HasSubstr("home was lost"));
 }
 
 // On its side after a hard landing: spinning up would skid it along the floor, not lift it.
