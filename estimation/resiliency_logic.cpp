@@ -110,10 +110,6 @@ struct StreamRuntime {
   bool frame_changed = false;
 };
 
-bool providesPose(const StreamConfig& c) {
-  return (c.provides & kPosition) && (c.provides & kAttitude);
-}
-
 // Checks whose failure means the output may already carry the stream's error.
 bool isGradual(const CheckResult& r) {
   const std::string_view name = r.name;
@@ -269,7 +265,6 @@ struct ResiliencyLogic::Impl {
   std::vector<char> body_known;
   TimeUs first_eligible_us = -1;  // the start-up window counts from the first selectable stream
   int best_rank = -1;             // the best rank of any pose stream
-  bool at_rest = false;           // setAtRest: on the ground, motors stopped
   TimeUs dead_reckoning_since_us = -1;  // when the output last lost its position source
   Eigen::Vector3d dead_reckoning_v0_world = Eigen::Vector3d::Zero();  // its velocity then
 };
@@ -353,7 +348,7 @@ bool ResiliencyLogic::addOdometry(int index, const OdometrySample& sample) {
     s.divergence.restart();
     s.sup.restarted(now, sample.reset_counter, m.log);
   }
-  if (restarted || !s.has_sample) m.frames.restarted(index, now);
+  if (restarted || !s.has_sample) m.frames.restarted(index);
   m.frames.correct(index, body);
   s.rate.addStamp(now);
   s.sup.sampleArrived(now);
@@ -594,7 +589,7 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
       m.state.q_world_body = f.q_world_body;
       Eigen::Vector3d v_world = Eigen::Vector3d::Zero();
       const double dt_s = toSeconds(stamp_us - m.state.stamp_us);
-      if (m.at_rest) {
+      if (m.filter.atRest()) {
         m.state.v_body.setZero();
       } else if (velocity_src >= 0) {
         v_world = f.q_world_body * m.state.v_body;
@@ -610,7 +605,7 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
       // the decaying velocity still means something: a stream selected again after longer blind
       // dead reckoning breaks the frame (HeroState::frame_breaks).
       const bool blind =
-          !m.at_rest && velocity_src < 0 &&
+          !m.filter.atRest() && velocity_src < 0 &&
           toSeconds(stamp_us - m.dead_reckoning_since_us) > m.cfg.dead_reckoning_decay_s;
       if (!blind) {
         if (m.tracked_us >= 0 && toSeconds(stamp_us - m.tracked_us) > kMaxUntrackedS)
@@ -632,7 +627,6 @@ const HeroState& ResiliencyLogic::state() const {
   return impl_->state;
 }
 void ResiliencyLogic::setAtRest(bool at_rest) {
-  impl_->at_rest = at_rest;
   impl_->filter.setAtRest(at_rest);
 }
 

@@ -124,6 +124,11 @@ struct ImuThresholds {
   RateThresholds rate{0.5, 0.5, 5.0, 0.5};
 };
 
+// The stream gives a full pose (position and attitude): it can feed the output and be compared.
+inline bool providesPose(const StreamConfig& c) {
+  return (c.provides & kPosition) && (c.provides & kAttitude);
+}
+
 // How HeRO checks and repairs the streams' frames (docs/resiliency_logic.md, "Frames").
 struct FrameSettings {
   // With an IMU, a stream's world tilt is measured over this window of its poses against the

@@ -5,15 +5,9 @@
 #include <limits>
 
 #include "estimation/checks/chi_square.hpp"
+#include "estimation/imu/so3.hpp"
 
 namespace hero::estimation {
-namespace {
-
-double turnAngle(const Eigen::Quaterniond& q) {
-  return 2.0 * std::acos(std::min(1.0, std::abs(q.w())));
-}
-
-}  // namespace
 
 ConsistencyCheck::ConsistencyCheck(const ConsistencySettings& settings,
                                    const std::vector<ConsistencyNoise>& noise,
@@ -111,7 +105,7 @@ bool ConsistencyCheck::evaluate(TimeUs now_us, std::span<const PoseHistory* cons
         // Equal turns about different axes, and equal distances, are what two frames rotated
         // from each other see; once seen, the pair stays suspect until both frames are known
         // (when it does not turn, a rotated frame shows only in the translation).
-        const double da = turnAngle(inc_[i].dq) - turnAngle(inc_[j].dq);
+        const double da = so3::angleOf(inc_[i].dq) - so3::angleOf(inc_[j].dq);
         const double dl = inc_[i].dp.norm() - inc_[j].dp.norm();
         const double var_len = inc_[i].cov_p.trace() / 3.0 + inc_[j].cov_p.trace() / 3.0;
         const bool alike = da * da / var_rot <= gate1_ && dl * dl / var_len <= gate1_;

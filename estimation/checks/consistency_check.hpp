@@ -51,7 +51,7 @@ class ConsistencyCheck {
 
   double gate() const { return gate_; }
   // At the last evaluation, some pair of stream i's was left out because their frames may differ.
-  bool frameSuspect(std::size_t i) const { return frame_skips_[i] > 0 || suspect_any_[i] != 0; }
+  bool frameSuspect(std::size_t i) const { return suspect_any_[i] != 0; }
 
  private:
   struct Increment {

@@ -31,18 +31,10 @@ constexpr int kUnreconcilableWindows = 3;
 constexpr TimeUs kPeerStepUs = 50'000;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-double angleOf(const Eigen::Quaterniond& q) {
-  return 2.0 * std::acos(std::min(1.0, std::abs(q.normalized().w())));
-}
-
 std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buf[160];
   std::snprintf(buf, sizeof buf, format, a, b, c);
   return buf;
-}
-
-bool providesPose(const StreamConfig& c) {
-  return (c.provides & kPosition) && (c.provides & kAttitude);
 }
 
 }  // namespace
@@ -88,7 +80,7 @@ FrameMonitor::FrameMonitor(const ResiliencyConfig& config, double history_span_s
       frames_(n_),
       level_start_us_(n_, -1),
       bad_windows_(n_, 0),
-      pairs_((n_ + 1) * n_ / 2 + n_),
+      pairs_((n_ + 1) * n_ / 2),
       omega_(n_ + 1, Eigen::Vector3d::Zero()),
       has_omega_(n_ + 1, false),
       voters_(n_, nullptr),
@@ -100,7 +92,7 @@ FrameMonitor::Pair& FrameMonitor::pair(std::size_t a, std::size_t b) {
   return pairs_[a * m - a * (a + 1) / 2 + (b - a - 1)];
 }
 
-void FrameMonitor::restarted(int stream, TimeUs) {
+void FrameMonitor::restarted(int stream) {
   const auto k = static_cast<std::size_t>(stream);
   StreamFrame& f = frames_[k];
   f.world = WorldFrameCheck::Unverified;
@@ -255,7 +247,7 @@ void FrameMonitor::updateBodies(TimeUs now_us, EventLog& log, std::span<FrameCha
             ResiliencyEvent{now_us, EventKind::Frame, cfg_.streams[k].name, StreamState::Healthy,
                             StreamState::Healthy,
                             fmt("body frame verified: it turns as the IMU does (within %.1f deg)",
-                                angleOf(q) * kRadToDeg)});
+                                so3::angleOf(q) * kRadToDeg)});
       } else if (rel == Pair::Relation::Rotated) {
         nameRotated(k, q, "the IMU's frame", now_us, log, changes, changed);
       }
@@ -337,9 +329,10 @@ void FrameMonitor::nameRotated(std::size_t k, const Eigen::Quaterniond& q_body_s
     p.relation = Pair::Relation::Unknown;
   }
   const Eigen::Quaterniond as_rotated = q_body_stream.conjugate();  // R_B,reported
-  const std::string what =
-      fmt("moves as if its frame were rotated %.1f deg about ", angleOf(as_rotated) * kRadToDeg) +
-      describeRotationAxis(as_rotated) + " from the body (" + reference + "): ";
+  const std::string what = fmt("moves as if its frame were rotated %.1f deg about ",
+                               so3::angleOf(as_rotated) * kRadToDeg) +
+                           describeRotationAxis(as_rotated) + " from the body (" + reference +
+                           "): ";
   const std::string advice =
       cfg_.streams[k].has_sensor_to_body
           ? "its declared sensor_to_body is off by that much; compared through that rotation "

@@ -62,7 +62,7 @@ class FrameMonitor {
     if (imu_enabled_) imu_.add(s);
   }
   // The stream restarted at a new origin (or sent its first sample): its world is unknown again.
-  void restarted(int stream, TimeUs stamp_us);
+  void restarted(int stream);
   // Brings a sample (already in the body frame of its declared sensor_to_body) into the frames
   // the logic uses.
   void correct(int stream, OdometrySample& sample) const;

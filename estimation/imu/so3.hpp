@@ -4,6 +4,7 @@
 // explains a rotation (for gravity-aligned frames that only differ in heading).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace hero::estimation::so3 {
@@ -46,6 +47,11 @@ inline double closestYaw(const Eigen::Matrix3d& m) {
 inline double headingOf(const Eigen::Quaterniond& q_world_body) {
   const Eigen::Vector3d x = q_world_body.normalized() * Eigen::Vector3d::UnitX();
   return std::atan2(x.y(), x.x());
+}
+
+// The angle of a rotation, rad in [0, pi] (of q or -q, whichever is shorter).
+inline double angleOf(const Eigen::Quaterniond& q) {
+  return 2.0 * std::acos(std::min(1.0, std::abs(q.normalized().w())));
 }
 
 inline Eigen::Quaterniond yawRotation(double yaw_rad) {
