@@ -6,6 +6,7 @@ add_library(hero_controllers
   thrust_vector.cpp
   attitude_control.cpp
   touchdown_detector.cpp
+  attitude_estimator.cpp
   flight_controller.cpp
 )
 hero_target_defaults(hero_controllers)

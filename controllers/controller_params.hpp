@@ -92,6 +92,11 @@ struct OpenLoopLandParams {
   double max_height_m = 3.0;  // the highest it is expected to start from
   double settle_s = 2.0;
   double spin_down_s = 0.5;
+  // With the autopilot's own attitude (FlightController::update's `autopilot`), the landing is
+  // flown as AttitudeLand on it, and while the autopilot's dead-reckoned velocity is valid the
+  // horizontal velocity is braked: a = -brake_gain x v, at most max_brake_accel_m_s2.
+  double brake_gain_1_s = 1.0;
+  double max_brake_accel_m_s2 = 1.0;
 };
 
 struct ControllerParams {

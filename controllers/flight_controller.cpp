@@ -62,6 +62,37 @@ struct FlightController::Measured {
       // sin(tilt) times the horizontal speed.
       v_world.z() = R(2, 2) * s.v_body.z();
     }
+    finishFrom(s);
+  }
+
+  // The autopilot's attitude replaces HeRO's in the attitude loop; its accelerometer stands in
+  // for HeRO's acceleration when HeRO has none.
+  void useAutopilot(const estimation::HeroState& s, const AutopilotAttitude& a, double g) {
+    attitude_ok = true;
+    R = a.q_world_body.normalized().toRotationMatrix();
+    omega_body = a.omega_body;
+    yaw_rad = yawOf(R);
+    velocity_ok = finite(s.v_body);
+    v_world = Eigen::Vector3d::Zero();
+    if (velocity_ok) {
+      v_world = R * s.v_body;
+    } else if (std::isfinite(s.v_body.z())) {
+      v_world.z() = R(2, 2) * s.v_body.z();
+    }
+    vertical_velocity_ok = velocity_ok || std::isfinite(s.v_body.z());
+    vertical_velocity_good = vertical_velocity_ok && s.quality.vz;
+    // HeRO's acceleration is its IMU's: stale once HeRO's attitude group is Bad.
+    if (accel_ok && s.quality.att) {
+      a_world = R * s.a_body;
+    } else {
+      accel_ok = a.specific_force_body.allFinite();
+      a_world = accel_ok ? Eigen::Vector3d(R * a.specific_force_body - Eigen::Vector3d(0.0, 0.0, g))
+                         : Eigen::Vector3d::Zero();
+    }
+  }
+
+  // The fields after the attitude and velocity (the constructor's tail).
+  void finishFrom(const estimation::HeroState& s) {
     vertical_velocity_ok = velocity_ok || (attitude_ok && std::isfinite(s.v_body.z()));
     vertical_velocity_good = vertical_velocity_ok && s.quality.vz;
     accel_ok = attitude_ok && finite(s.a_body);
@@ -158,7 +189,8 @@ void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now
 
 ControlOutput FlightController::update(const estimation::HeroState& state,
                                        const ControlSetpoint& sp, TimeUs stamp_us,
-                                       const ContactHint& contact) {
+                                       const ContactHint& contact,
+                                       const AutopilotAttitude& autopilot) {
   double dt_s = params_.nominal_dt_s;
   if (has_last_update_) {
     if (stamp_us < last_update_us_) {
@@ -179,7 +211,11 @@ ControlOutput FlightController::update(const estimation::HeroState& state,
   const double alpha = 1.0 - std::exp(-dt_s / params_.vehicle.motor_time_constant_s);
   thrust_filtered_n_ += (last_thrust_n_ - thrust_filtered_n_) * alpha;
 
-  const Measured m(state);
+  Measured m(state);
+  const bool own_attitude = autopilot.valid;
+  own_velocity_valid_ = autopilot.valid && autopilot.velocity_valid && finite(autopilot.v_world);
+  if (own_velocity_valid_) own_velocity_world_ = autopilot.v_world;
+  if (own_attitude) m.useAutopilot(state, autopilot, params_.vehicle.gravity_m_s2);
   status_.mode = sp.mode;
   status_.saturation = Saturation{};
   status_.input_fault = InputFault::None;
@@ -204,7 +240,8 @@ ControlOutput FlightController::update(const estimation::HeroState& state,
                             contact);
       break;
     case ControlMode::OpenLoopLand:
-      out = runOpenLoopLand(now_us, contact);
+      out = own_attitude ? runOwnAttitudeLand(m, dt_s, now_us, contact)
+                         : runOpenLoopLand(now_us, contact);
       break;
     case ControlMode::Takeoff:
     case ControlMode::Position:
@@ -230,7 +267,8 @@ ControlOutput FlightController::update(const estimation::HeroState& state,
         status_.fallback_landing = true;
         out = landing == ControlMode::AttitudeLand
                   ? runAttitudeLand(m, ControlSetpoint{}, dt_s, now_us, contact)
-                  : runOpenLoopLand(now_us, contact);
+              : own_attitude ? runOwnAttitudeLand(m, dt_s, now_us, contact)
+                             : runOpenLoopLand(now_us, contact);
       } else {
         out = runHoldLevel(m, dt_s, now_us);
       }
@@ -665,6 +703,26 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
   }
   return attitudeOutput(m, tv.R_sp, std::isfinite(sp.yaw_rate_rad_s) ? sp.yaw_rate_rad_s : 0.0,
                         thrust, dt_s, false);
+}
+
+ControlOutput FlightController::runOwnAttitudeLand(const Measured& m, double dt_s, TimeUs now_us,
+                                                   const ContactHint& contact) {
+  // Nothing of HeRO's is trusted, but the autopilot's attitude and accelerometer are: level on
+  // them and descend as the attitude landing does.
+  Measured own = m;
+  own.valid = true;
+  ControlSetpoint sp;
+  if (own_velocity_valid_) {
+    // Brake what is left of the cruise, in the heading frame the landing's tilt is given in.
+    const OpenLoopLandParams& p = params_.open_loop_land;
+    Eigen::Vector2d a = -p.brake_gain_1_s * own_velocity_world_.head<2>();
+    if (a.norm() > p.max_brake_accel_m_s2) a *= p.max_brake_accel_m_s2 / a.norm();
+    const double c = std::cos(own.yaw_rad);
+    const double s = std::sin(own.yaw_rad);
+    sp.acceleration_m_s2.x() = c * a.x() + s * a.y();
+    sp.acceleration_m_s2.y() = -s * a.x() + c * a.y();
+  }
+  return runAttitudeLand(own, sp, dt_s, now_us, contact);
 }
 
 ControlOutput FlightController::runOpenLoopLand(TimeUs now_us, const ContactHint& contact) {

@@ -17,6 +17,7 @@
 // ControllerParams::bad_input_timeout_s it lands by itself (AttitudeLand when the attitude is still
 // usable, OpenLoopLand otherwise) until reset() or a new setpoint mode.
 #include "controllers/attitude_control.hpp"
+#include "controllers/attitude_estimator.hpp"
 #include "controllers/control_output.hpp"
 #include "controllers/control_setpoint.hpp"
 #include "controllers/controller_params.hpp"
@@ -35,8 +36,14 @@ class FlightController {
 
   // One control step at time now_us. If now_us goes backwards, nothing is integrated and the step
   // runs on the last good stamp.
+  //
+  // `autopilot`: the autopilot's own attitude estimate (AttitudeEstimator on its own IMU), when
+  // the vehicle has one. While it is valid the attitude loop runs on it instead of HeRO's attitude
+  // (and its accelerometer stands in when HeRO has none), and OpenLoopLand, which otherwise holds
+  // zero torque on a thrust profile, levels on it and descends as AttitudeLand does — the
+  // vertical velocity integrated from the autopilot's accelerometer, touchdown from its signature.
   ControlOutput update(const estimation::HeroState& state, const ControlSetpoint& sp, TimeUs now_us,
-                       const ContactHint& contact = {});
+                       const ContactHint& contact = {}, const AutopilotAttitude& autopilot = {});
 
   // Back to the constructed state: Idle, motors off, integrators and learned hover thrust cleared.
   void reset();
@@ -55,6 +62,8 @@ class FlightController {
   ControlOutput runAttitudeLand(const Measured& m, const ControlSetpoint& sp, double dt_s,
                                 TimeUs now_us, const ContactHint& contact);
   ControlOutput runOpenLoopLand(TimeUs now_us, const ContactHint& contact);
+  ControlOutput runOwnAttitudeLand(const Measured& m, double dt_s, TimeUs now_us,
+                                   const ContactHint& contact);
   ControlOutput attitudeOutput(const Measured& m, const Eigen::Matrix3d& R_sp,
                                double yaw_rate_ff_rad_s, double thrust_n, double dt_s,
                                bool integrate);
@@ -99,6 +108,10 @@ class FlightController {
   bool spinning_down_ = false;
   TimeUs spin_down_start_us_ = 0;
   double spin_down_from_n_ = 0.0;
+
+  // The autopilot's velocity at this step (own-attitude landing's brake).
+  bool own_velocity_valid_ = false;
+  Eigen::Vector3d own_velocity_world_ = Eigen::Vector3d::Zero();
 
   // Bad input.
   bool bad_input_ = false;

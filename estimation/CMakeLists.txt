@@ -6,6 +6,7 @@ add_library(hero_estimation
   checks/consistency_check.cpp
   checks/divergence_check.cpp
   checks/imu_health.cpp
+  checks/imu_vote.cpp
   checks/jump_check.cpp
   checks/metrics_check.cpp
   checks/rate_check.cpp

@@ -44,6 +44,8 @@ const char* toString(EventKind k) {
       return "imu_health";
     case EventKind::Frame:
       return "frame";
+    case EventKind::ImuSwitch:
+      return "imu_switch";
   }
   return "?";
 }

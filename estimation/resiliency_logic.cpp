@@ -7,7 +7,7 @@
 
 #include "estimation/checks/consistency_check.hpp"
 #include "estimation/checks/divergence_check.hpp"
-#include "estimation/checks/imu_health.hpp"
+#include "estimation/checks/imu_vote.hpp"
 #include "estimation/checks/jump_check.hpp"
 #include "estimation/checks/metrics_check.hpp"
 #include "estimation/checks/rate_check.hpp"
@@ -54,6 +54,18 @@ void validateConfig(const ResiliencyConfig& c) {
       if (c.streams[i].name == c.streams[j].name) {
         throw ConfigError("resiliency: duplicate stream name '" + c.streams[i].name + "'");
       }
+    }
+  }
+  const auto& imus = c.imu.sources;
+  if (imus.size() > kMaxImuSources) {
+    throw ConfigError("resiliency: imu.sources: at most " + std::to_string(kMaxImuSources) +
+                      " IMUs, got " + std::to_string(imus.size()));
+  }
+  for (std::size_t i = 0; i < imus.size(); ++i) {
+    if (imus[i].empty()) throw ConfigError("resiliency: imu.sources: an empty IMU name");
+    for (std::size_t j = i + 1; j < imus.size(); ++j) {
+      if (imus[i] == imus[j])
+        throw ConfigError("resiliency: imu.sources: duplicate IMU name '" + imus[i] + "'");
     }
   }
 }
@@ -120,7 +132,7 @@ struct ResiliencyLogic::Impl {
   explicit Impl(ResiliencyConfig c)
       : cfg((validateConfig(c), std::move(c))),
         consistency(cfg.consistency, noiseOf(cfg), maxBracketOf(cfg)),
-        imu_health(cfg.imu),
+        imu_vote(cfg.imu),
         filter(PoseImuFilterConfig{}),
         tm(outputHistoryCapacity(cfg), cfg.correction_rate_m_s, cfg.correction_rate_rad_s,
            cfg.gravity_aligned_frames),
@@ -196,6 +208,7 @@ struct ResiliencyLogic::Impl {
       ++state.frame_breaks;
     }
     untracked_gap = false;
+    awaiting_output = false;
     tracked_us = out.stamp_us;
     state.stamp_us = out.stamp_us;
     state.valid = true;
@@ -239,7 +252,7 @@ struct ResiliencyLogic::Impl {
   ResiliencyConfig cfg;
   std::vector<StreamRuntime> streams;
   ConsistencyCheck consistency;
-  ImuHealth imu_health;
+  ImuVote imu_vote;
   bool imu_ok = false;
   // The last time the output's motion was tracked (a selected stream's output, or dead reckoning);
   // -1 before the first output.
@@ -247,7 +260,8 @@ struct ResiliencyLogic::Impl {
   // Since the last output sample, more than kMaxUntrackedS passed with nothing tracking the motion
   // (even if a velocity source tracks it again now).
   bool untracked_gap = false;
-  bool imu_seen = false;
+  // A stream was selected after none was: the position is not Good before its first output.
+  bool awaiting_output = false;
   PoseImuFilter filter;
   bool inconsistent = false;
   TransformManager tm;
@@ -380,13 +394,32 @@ bool ResiliencyLogic::addOdometry(int index, const OdometrySample& sample) {
 }
 
 void ResiliencyLogic::addImu(const ImuSample& sample) {
+  addImu(0, sample);
+}
+
+void ResiliencyLogic::addImu(int source, const ImuSample& sample) {
   Impl& m = *impl_;
   if (!m.cfg.imu.enabled) return;
-  m.imu_seen = true;
-  if (m.imu_health.addSample(sample).pass) {
+  if (source < 0 || static_cast<std::size_t>(source) >= m.imu_vote.size()) {
+    throw std::invalid_argument("addImu: no IMU source " + std::to_string(source) + " (" +
+                                std::to_string(m.imu_vote.size()) + " configured)");
+  }
+  if (m.imu_vote.addSample(source, sample)) {
     m.filter.addImu(sample);
     m.frames.addImu(sample);
   }
+}
+
+int ResiliencyLogic::imuSourceIndex(std::string_view name) const {
+  const Impl& m = *impl_;
+  for (std::size_t i = 0; i < m.imu_vote.size(); ++i) {
+    if (m.imu_vote.name(static_cast<int>(i)) == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int ResiliencyLogic::imuSourceCount() const {
+  return static_cast<int>(impl_->imu_vote.size());
 }
 
 const HeroState& ResiliencyLogic::update(TimeUs now_us) {
@@ -488,6 +521,9 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
   if (chosen != m.selected) {
     const std::string from =
         m.selected >= 0 ? m.cfg.streams[static_cast<std::size_t>(m.selected)].name : "none";
+    // Selected after a time without any stream: the output is still the dead-reckoned one, and
+    // whether the frame broke is only known at the stream's first output (emitOutput).
+    if (m.selected < 0 && chosen >= 0) m.awaiting_output = true;
     if (chosen >= 0) {
       m.log.add(ResiliencyEvent{
           now_us, EventKind::Switch, m.cfg.streams[static_cast<std::size_t>(chosen)].name,
@@ -502,15 +538,10 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
 
   // IMU health and the attitude group.
   if (m.cfg.imu.enabled) {
-    const bool ok = m.imu_seen && m.imu_health.evaluate(now_us).pass;
-    if (ok != m.imu_ok) {
-      // From and to say which way it went (the IMU has no state machine: Healthy and Failed).
-      const StreamState was = ok ? StreamState::Failed : StreamState::Healthy;
-      const StreamState is = ok ? StreamState::Healthy : StreamState::Failed;
-      m.log.add(ResiliencyEvent{now_us, EventKind::ImuHealth, "imu", was, is,
-                                ok ? "IMU good" : describe(m.imu_health.evaluate(now_us))});
-      m.imu_ok = ok;
-    }
+    const ImuVote::Change c = m.imu_vote.evaluate(now_us, m.log);
+    // Another IMU from now on: the filter's biases move by the pair's difference.
+    if (c.changed) m.filter.changeImu(c.gyro_delta_rad_s, c.accel_delta_m_s2);
+    m.imu_ok = m.imu_vote.ok();
   }
 
   // Quality vector: which fields some Healthy source still vouches for.
@@ -535,7 +566,7 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
   any_velocity = velocity_src >= 0;
   any_vz = any_velocity || vz_src >= 0;
   any_height = height_src >= 0;
-  q.p = m.selected >= 0 && m.tm.initialized();
+  q.p = m.selected >= 0 && m.tm.initialized() && !m.awaiting_output;
   q.att = m.cfg.imu.enabled ? m.imu_ok : (q.p || any_attitude);
   q.vxy = q.p || any_velocity;
   q.vz = q.p || any_vz;

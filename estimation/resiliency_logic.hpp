@@ -36,7 +36,14 @@ class ResiliencyLogic {
   // Feeds one sample of stream `stream` (an index from streamIndex). Invalid samples are rejected
   // with an event and never reach the output. Returns false when rejected.
   bool addOdometry(int stream, const OdometrySample& sample);
+  // Feeds one reading of IMU `source` (its index in ResiliencyConfig::imu.sources; the first
+  // overload is source 0, the only one when no sources are named). Ignored without an IMU
+  // configured; throws std::invalid_argument for a source index out of range.
   void addImu(const ImuSample& sample);
+  void addImu(int source, const ImuSample& sample);
+  // Index of the IMU with that name (ImuThresholds::sources; "imu" when none are named), or -1.
+  int imuSourceIndex(std::string_view name) const;
+  int imuSourceCount() const;
   // The vehicle stands on the ground with its motors stopped (the autopilot's landed state), or
   // no longer does. While it does, the IMU filter takes zero-velocity updates and a dead-reckoned
   // output keeps its position and reports zero velocity.

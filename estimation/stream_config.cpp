@@ -317,6 +317,25 @@ ResiliencyConfig parseResiliencyConfig(const YAML::Node& root, const std::string
       k.number("gyro_saturation_rad_s", c.imu.gyro_saturation_rad_s, 0.0, kBig);
       k.number("accel_saturation_m_s2", c.imu.accel_saturation_m_s2, 0.0, kBig);
       k.section("rate", [&](MapReader& q) { parseRate(q, c.imu.rate); });
+      if (const YAML::Node n = k.get("sources")) {
+        if (!n.IsSequence() || n.size() == 0 || n.size() > kMaxImuSources) {
+          k.failKey(n, "sources",
+                    "expected a list of 1 to " + std::to_string(kMaxImuSources) + " IMU names");
+        }
+        for (const auto& e : n) {
+          if (!e.IsScalar() || e.Scalar().empty())
+            k.failKey(e, "sources", "expected an IMU name (text)");
+          for (const auto& other : c.imu.sources) {
+            if (other == e.Scalar())
+              k.failKey(e, "sources", "duplicate IMU name '" + e.Scalar() + "'");
+          }
+          c.imu.sources.push_back(e.Scalar());
+        }
+      }
+      k.number("vote_gyro_rad_s", c.imu.vote_gyro_rad_s, 1e-4, 10.0);
+      k.number("vote_accel_m_s2", c.imu.vote_accel_m_s2, 1e-3, 100.0);
+      k.number("vote_hold_s", c.imu.vote_hold_s, 1e-3, 60.0);
+      k.number("offset_time_constant_s", c.imu.offset_time_constant_s, 1e-2, 600.0);
     });
   });
   const YAML::Node streams = r.get("streams");

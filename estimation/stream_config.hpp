@@ -122,7 +122,21 @@ struct ImuThresholds {
   double gyro_saturation_rad_s = 7.0;    // ADIS16448: +-1000 deg/s is 17.4; keep a margin
   double accel_saturation_m_s2 = 176.0;  // ADIS16448: +-18 g
   RateThresholds rate{0.5, 0.5, 5.0, 0.5};
+  // The IMUs HeRO reads (addImu's source index is the position in this list). Empty: one IMU,
+  // named "imu". With several, HeRO uses one at a time and votes (docs/resiliency_logic.md, "IMU
+  // vote"): an IMU that fails its own checks is left, and with three or more one whose readings
+  // leave the others' is voted out.
+  std::vector<std::string> sources;
+  // An IMU whose low-passed gyro or accelerometer is this far from the median of the others for
+  // vote_hold_s is voted out; back in after agreeing for vote_hold_s x 4.
+  double vote_gyro_rad_s = 0.1;
+  double vote_accel_m_s2 = 1.5;
+  double vote_hold_s = 0.5;
+  // Time constant of the running estimate of each pair's bias difference, which the IMU filter's
+  // bias estimates move by when HeRO changes IMU.
+  double offset_time_constant_s = 2.0;
 };
+inline constexpr std::size_t kMaxImuSources = 4;
 
 // The stream gives a full pose (position and attitude): it can feed the output and be compared.
 inline bool providesPose(const StreamConfig& c) {

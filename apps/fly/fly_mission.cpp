@@ -191,6 +191,50 @@ FlyMission parseSimMission(const std::string& yaml_text, const std::string& file
   r.number("controller_rate_hz", m.controller_rate_hz, 50.0, 1000.0);
   r.number("csv_rate_hz", m.csv_rate_hz, 1.0, 1000.0);
   r.boolean("contact_sensor", m.contact_sensor);
+  if (const YAML::Node list = r.get("imus")) {
+    if (!list.IsSequence() || list.size() == 0 || list.size() > 8)
+      r.failKey(list, "imus", "expected a list of 1 to 8 IMUs");
+    m.imus.clear();
+    r.list("imus", [&](Reader& s, std::size_t) {
+      ImuSpec imu;
+      imu.name = s.text("name", true);
+      for (const auto& other : m.imus) {
+        if (other.name == imu.name)
+          s.failKey(s.get("name"), "name", "duplicate IMU name '" + imu.name + "'");
+      }
+      if (s.get("gyro_bias_rad_s")) {
+        imu.initial_gyro_bias_rad_s = s.vector3("gyro_bias_rad_s");
+        if (imu.initial_gyro_bias_rad_s.cwiseAbs().maxCoeff() > 1.0)
+          s.failKey(s.get("gyro_bias_rad_s"), "gyro_bias_rad_s",
+                    "expected at most 1 rad/s per axis");
+      }
+      if (s.get("accel_bias_m_s2")) {
+        imu.initial_accel_bias_m_s2 = s.vector3("accel_bias_m_s2");
+        if (imu.initial_accel_bias_m_s2.cwiseAbs().maxCoeff() > 5.0)
+          s.failKey(s.get("accel_bias_m_s2"), "accel_bias_m_s2",
+                    "expected at most 5 m/s^2 per axis");
+      }
+      m.imus.push_back(imu);
+    });
+  }
+  const auto imuNamed = [&](const std::string& name) {
+    for (const auto& imu : m.imus) {
+      if (imu.name == name) return true;
+    }
+    return false;
+  };
+  std::string imu_names;
+  for (const auto& imu : m.imus) imu_names += (imu_names.empty() ? "" : ", ") + imu.name;
+  r.section("autopilot", [&](Reader& s) {
+    m.autopilot_imu = s.text("imu", true);
+    if (!imuNamed(m.autopilot_imu)) {
+      s.failKey(s.get("imu"), "imu",
+                "no IMU named '" + m.autopilot_imu + "' on the vehicle (imus: " + imu_names + ")");
+    }
+    s.number("accel_gain", m.autopilot_estimator.accel_gain, 1e-3, 100.0);
+    s.number("aid_gain", m.autopilot_estimator.aid_gain, 1e-3, 100.0);
+    s.number("bias_gain", m.autopilot_estimator.bias_gain, 1e-4, 100.0);
+  });
   if (with_setpoints) {
     r.list("setpoints",
            [&](Reader& s, std::size_t i) { m.segments.push_back(parseSegment(s, i)); });
@@ -214,6 +258,45 @@ FlyMission parseSimMission(const std::string& yaml_text, const std::string& file
     m.environment = sim::parseEnvironment(yaml_text, file);
   } catch (const std::runtime_error& e) {
     throw MissionError(e.what());
+  }
+
+  // The IMUs HeRO, the faults and the inertial streams name are on the vehicle.
+  const YAML::Node& croot = root;
+  const auto imuNode = [&](const char* list, std::size_t i, const char* key) {
+    const YAML::Node n = croot[list];
+    if (n && n.IsSequence() && i < n.size() && n[i].IsMap() && n[i][key]) return n[i][key];
+    return croot;
+  };
+  const auto failImu = [&](const YAML::Node& at, const std::string& where,
+                           const std::string& name) {
+    throw MissionError(file + ":" + std::to_string(at.Mark().line + 1) + ": " + where +
+                       ": no IMU named '" + name + "' on the vehicle (imus: " + imu_names + ")");
+  };
+  const YAML::Node resiliency = croot["resiliency"];
+  for (const std::string& source : m.resiliency.imu.sources) {
+    if (!imuNamed(source)) {
+      failImu(resiliency && resiliency["imu"] ? resiliency["imu"]["sources"] : croot,
+              "resiliency.imu.sources", source);
+    }
+  }
+  const std::string first_hero_imu =
+      m.resiliency.imu.sources.empty() ? m.imus.front().name : m.resiliency.imu.sources.front();
+  for (std::size_t i = 0; i < m.emulated_streams.size(); ++i) {
+    auto& e = m.emulated_streams[i];
+    if (e.imu.empty()) {
+      e.imu = first_hero_imu;
+    } else if (!imuNamed(e.imu)) {
+      failImu(imuNode("emulated_streams", i, "imu"),
+              "emulated_streams[" + std::to_string(i) + "].imu", e.imu);
+    }
+  }
+  const YAML::Node env = croot["environment"];
+  for (std::size_t i = 0; i < m.environment.sensor_faults.size(); ++i) {
+    const std::string& name = m.environment.sensor_faults[i].imu;
+    if (name.empty() || imuNamed(name)) continue;
+    const YAML::Node faults = env ? env["sensor_faults"] : YAML::Node();
+    failImu(faults && faults.IsSequence() && i < faults.size() ? faults[i]["imu"] : croot,
+            "environment.sensor_faults[" + std::to_string(i) + "].imu", name);
   }
 
   // Every supervised stream is emulated, and every emulated stream supervised.

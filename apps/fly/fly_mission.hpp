@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/attitude_estimator.hpp"
 #include "controllers/controller_params.hpp"
 #include "estimation/stream_config.hpp"
 #include "planners/local/wall_follower.hpp"
@@ -79,6 +80,14 @@ struct Segment {
   std::optional<double> hold_height_m;
 };
 
+// One IMU of the vehicle (all at the body origin, aligned with the body axes; the noise model is
+// the mission's, each IMU with its own random draws and turn-on biases).
+struct ImuSpec {
+  std::string name = "imu";
+  Eigen::Vector3d initial_gyro_bias_rad_s = Eigen::Vector3d::Zero();
+  Eigen::Vector3d initial_accel_bias_m_s2 = Eigen::Vector3d::Zero();
+};
+
 struct FlyMission {
   std::string name;
   std::string source;      // the mission file
@@ -96,6 +105,14 @@ struct FlyMission {
   std::vector<sim::EmulatedStreamSpec> emulated_streams;  // one per supervised stream, same names
   sim::EnvironmentSpec environment;
   sim::ImuNoiseParams imu;
+  // The vehicle's IMUs (`imus:`; default one, named imu). HeRO reads those its resiliency.imu
+  // names as sources (without names: the first); emulated inertial streams integrate the first
+  // HeRO reads unless they name theirs.
+  std::vector<ImuSpec> imus{ImuSpec{}};
+  // `autopilot: {imu: NAME}`: the autopilot runs its own attitude estimator on that IMU and its
+  // attitude loop on it (docs/hero_fly.md). Empty: the attitude loop runs on HeRO's attitude.
+  std::string autopilot_imu;
+  controllers::AttitudeEstimatorParams autopilot_estimator;
   sim::QuadrotorParams vehicle;
   controllers::ControllerParams controller;
   std::vector<Segment> segments;

@@ -53,9 +53,25 @@ struct SimLoop::Impl {
              sim::VehicleWorld{[&w](double x, double y) { return w.floorHeightAt(x, y); },
                                [&w](const Eigen::Vector3d& p) { return w.isFree(p); }}),
         env(m.environment),
-        imu(m.imu, m.seed * 7919 + 1),
         logic(m.resiliency),
-        controller(controllerParamsOf(m)) {
+        controller(controllerParamsOf(m)),
+        autopilot_estimator(m.autopilot_estimator) {
+    for (std::size_t i = 0; i < m.imus.size(); ++i) {
+      sim::ImuNoiseParams noise = m.imu;
+      noise.initial_gyro_bias_rad_s = m.imus[i].initial_gyro_bias_rad_s;
+      noise.initial_accel_bias_m_s2 = m.imus[i].initial_accel_bias_m_s2;
+      // The first IMU keeps the seed a single-IMU vehicle has always had.
+      imus.emplace_back(noise, m.seed * 7919 + 1 + 104'723 * i);
+      const auto& sources = m.resiliency.imu.sources;
+      int source = -1;
+      if (sources.empty()) {
+        if (i == 0) source = 0;
+      } else {
+        source = logic.imuSourceIndex(m.imus[i].name);
+      }
+      hero_source.push_back(source);
+      if (m.imus[i].name == m.autopilot_imu) autopilot_imu = static_cast<int>(i);
+    }
     state = quad.restingAt(m.start_x_m, m.start_y_m, m.start_yaw_rad, 0);
     if (!world.isFree(state.p_world)) {
       throw MissionError(m.source + ": the start (" + std::to_string(m.start_x_m) + ", " +
@@ -141,10 +157,12 @@ struct SimLoop::Impl {
       imu_force_sum.setZero();
       imu_rate_sum.setZero();
       imu_steps = 0;
-      if (env.delivers(sim::SensorId::Imu, t)) {
-        const estimation::ImuSample reading = imu.measure(t, force, rate);
-        logic.addImu(reading);
-        client.onImu(reading);
+      for (std::size_t i = 0; i < imus.size(); ++i) {
+        if (!env.deliversImu(m.imus[i].name, i, t)) continue;
+        const estimation::ImuSample reading = imus[i].measure(t, force, rate);
+        if (hero_source[i] >= 0) logic.addImu(hero_source[i], reading);
+        if (i == 0) client.onImu(reading);
+        if (static_cast<int>(i) == autopilot_imu) autopilot_estimator.addImu(reading);
       }
     }
     if (t >= next_control_us) {
@@ -183,13 +201,40 @@ struct SimLoop::Impl {
     const estimation::HeroState& hero = logic.update(t);
     drainLogic(client);
     if (hero.valid && hero.quality.p) {
-      const Eigen::Vector3d err = hero.p_world - missionPosition();
+      // After a frame break HeRO's position lives in a new frame: it is aligned with the truth by
+      // its first Good sample (position and heading) and measured within it.
+      const Eigen::Vector3d truth = missionPosition();
+      if (hero.frame_breaks != error_frame) {
+        error_frame = hero.frame_breaks;
+        error_R = estimation::so3::yawRotation(
+                      estimation::so3::headingOf(hero.q_world_body) -
+                      (estimation::so3::headingOf(state.q_world_body) - m.start_yaw_rad))
+                      .toRotationMatrix();
+        error_t = hero.p_world - error_R * truth;
+      }
+      const Eigen::Vector3d err = hero.p_world - (error_R * truth + error_t);
       max_position_error_m = std::max(max_position_error_m, err.norm());
     }
     const controllers::ControlSetpoint sp = client.setpoint(hero);
     // A landing-gear switch when the vehicle has one; else touchdowns come from the IMU.
     const controllers::ContactHint contact{m.contact_sensor, state.on_floor};
-    const controllers::ControlOutput out = controller.update(hero, sp, t, contact);
+    controllers::AutopilotAttitude own;
+    if (autopilot_imu >= 0) {
+      // The autopilot fuses HeRO's attitude while HeRO vouches for it, and flies on its own.
+      if (hero.valid && hero.quality.att) {
+        controllers::AttitudeAid aid;
+        aid.q_world_body = hero.q_world_body;
+        aid.has_velocity = hero.quality.vxy && hero.quality.vz;
+        aid.v_world = hero.q_world_body * hero.v_body;
+        aid.has_specific_force = true;
+        aid.specific_force_body =
+            hero.a_body +
+            hero.q_world_body.conjugate() * Eigen::Vector3d(0.0, 0.0, m.vehicle.gravity_m_s2);
+        autopilot_estimator.aid(aid);
+      }
+      own = autopilot_estimator.output(t);
+    }
+    const controllers::ControlOutput out = controller.update(hero, sp, t, contact, own);
     wrench.thrust_n = out.thrust_n;
     wrench.torque_body_nm = out.torque_body_nm;
     // Motors stopped: the vehicle stands on the ground (the controller disarms only once landed),
@@ -202,9 +247,12 @@ struct SimLoop::Impl {
   sim::Quadrotor quad;
   sim::QuadrotorState state;
   sim::Environment env;
-  sim::ImuModel imu;
+  std::vector<sim::ImuModel> imus;
+  std::vector<int> hero_source;  // per IMU: HeRO's source index, or -1
+  int autopilot_imu = -1;        // the IMU the autopilot's estimator reads, or -1
   estimation::ResiliencyLogic logic;
   controllers::FlightController controller;
+  controllers::AttitudeEstimator autopilot_estimator;
   std::vector<sim::EmulatedStream> streams;
   std::vector<int> logic_index;
   std::vector<estimation::OdometrySample> samples;
@@ -226,6 +274,11 @@ struct SimLoop::Impl {
   pcl::PointCloud<sim::LidarPoint> cloud;
 
   double max_position_error_m = 0.0;
+  // The frame the error is measured in: HeRO's frame_breaks count and its pose in the mission
+  // frame.
+  std::uint32_t error_frame = 0;
+  Eigen::Matrix3d error_R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d error_t = Eigen::Vector3d::Zero();
   std::vector<std::string> event_log;
   int switches = 0, reinit_requests = 0, events = 0;
 };

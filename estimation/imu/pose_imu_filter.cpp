@@ -446,6 +446,19 @@ void PoseImuFilter::inject(const Vector15d& dx) {
   P_ = (0.5 * (P_ + P_.transpose())).eval();
 }
 
+void PoseImuFilter::changeImu(const Eigen::Vector3d& gyro_bias_delta_rad_s,
+                              const Eigen::Vector3d& accel_bias_delta_m_s2) {
+  if (!gyro_bias_delta_rad_s.allFinite() || !accel_bias_delta_m_s2.allFinite()) return;
+  bg_ += gyro_bias_delta_rad_s;
+  ba_ += accel_bias_delta_m_s2;
+  last_gyro_rad_s_ += gyro_bias_delta_rad_s;
+  last_accel_m_s2_ += accel_bias_delta_m_s2;
+  accel_average_m_s2_ += accel_bias_delta_m_s2;
+  history_.clear();
+  replay_.clear();
+  refreshOutput();
+}
+
 void PoseImuFilter::refreshOutput() {
   const Eigen::Quaterniond q_body_world = q_.conjugate();
   out_.stamp_us = state_us_;

@@ -137,6 +137,13 @@ class PoseImuFilter {
   // Why the last addImu/updatePose returned false (a static string), empty after a success.
   std::string_view rejectionReason() const { return rejection_; }
 
+  // The readings come from another IMU from the next sample on, one whose biases differ from the
+  // last one's by these (new minus old): the bias estimates and the held reading move with it, and
+  // the replay history (the old IMU's readings) is dropped, so a pose stamped before the change
+  // is refused. Non-finite deltas change nothing.
+  void changeImu(const Eigen::Vector3d& gyro_bias_delta_rad_s,
+                 const Eigen::Vector3d& accel_bias_delta_m_s2);
+
  private:
   void propagate(TimeUs stamp_us, const Eigen::Vector3d& gyro_rad_s,
                  const Eigen::Vector3d& accel_m_s2);

@@ -112,6 +112,7 @@ Environment::Environment(EnvironmentSpec spec)
     validateFraction(f.rate_factor, std::string("sensor fault on ") + sensorName(f.sensor));
   }
   rate_factor_.fill(1.0);
+  imu_fault_factor_.assign(spec_.sensor_faults.size(), 1.0);
   wash_region_ = Region::sphere(Eigen::Vector3d::Zero(), w.radius_m, w.radius_m);
 }
 
@@ -138,8 +139,14 @@ void Environment::step(TimeUs now_us, const Eigen::Vector3d& vehicle_p_world,
     featureless_active_[i] = spec_.featureless[i].window.contains(now_us) ? 1.0 : 0.0;
   }
   rate_factor_.fill(1.0);
-  for (const SensorFault& f : spec_.sensor_faults) {
-    if (!f.window.contains(now_us)) continue;
+  for (std::size_t i = 0; i < spec_.sensor_faults.size(); ++i) {
+    const SensorFault& f = spec_.sensor_faults[i];
+    const bool active = f.window.contains(now_us);
+    if (!f.imu.empty()) {
+      imu_fault_factor_[i] = active ? f.rate_factor : 1.0;
+      continue;
+    }
+    if (!active) continue;
     double& factor = rate_factor_[static_cast<std::size_t>(f.sensor)];
     factor = std::min(factor, f.rate_factor);
   }
@@ -186,15 +193,40 @@ double Environment::sensorRateFactor(SensorId id) const {
   return i < rate_factor_.size() ? rate_factor_[i] : 1.0;
 }
 
+namespace {
+
+// A uniform number in [0, 1) for one sample of one sensor.
+double sampleHash(std::uint64_t seed, TimeUs stamp_us, std::uint64_t sensor) {
+  const std::uint64_t h =
+      splitmixHash(seed ^ splitmixHash(static_cast<std::uint64_t>(stamp_us) * 8u + sensor));
+  return static_cast<double>(h >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
 bool Environment::delivers(SensorId id, TimeUs sample_stamp_us) const {
   const double factor = sensorRateFactor(id);
   if (factor >= 1.0) return true;
   if (factor <= 0.0) return false;
-  const std::uint64_t h =
-      splitmixHash(spec_.seed ^ splitmixHash(static_cast<std::uint64_t>(sample_stamp_us) * 8u +
-                                             static_cast<std::uint64_t>(id)));
-  const double u = static_cast<double>(h >> 11) * 0x1.0p-53;
-  return u < factor;
+  return sampleHash(spec_.seed, sample_stamp_us, static_cast<std::uint64_t>(id)) < factor;
+}
+
+double Environment::imuRateFactor(std::string_view imu) const {
+  double factor = sensorRateFactor(SensorId::Imu);
+  for (std::size_t i = 0; i < spec_.sensor_faults.size(); ++i) {
+    if (spec_.sensor_faults[i].imu == imu) factor = std::min(factor, imu_fault_factor_[i]);
+  }
+  return factor;
+}
+
+bool Environment::deliversImu(std::string_view imu, std::size_t index,
+                              TimeUs sample_stamp_us) const {
+  const double factor = imuRateFactor(imu);
+  if (factor >= 1.0) return true;
+  if (factor <= 0.0) return false;
+  // Index 0 shares the single-IMU hash; the others are spread past the SensorId range (8 apart).
+  const std::uint64_t sensor = static_cast<std::uint64_t>(SensorId::Imu) + 8u * 1'000'003u * index;
+  return sampleHash(spec_.seed, sample_stamp_us, sensor) < factor;
 }
 
 }  // namespace hero::sim

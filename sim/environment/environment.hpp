@@ -13,6 +13,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "estimation/time.hpp"
@@ -108,6 +109,8 @@ struct SensorFault {
   SensorId sensor = SensorId::Imu;
   TimeWindow window;
   double rate_factor = 0.0;
+  // sensor imu only: the IMU it hits, by name (a vehicle with several); empty: every IMU.
+  std::string imu;
 };
 
 // The parsed `environment:` key. A default-constructed spec is calm air: nothing happens.
@@ -148,6 +151,11 @@ class Environment {
   // factor: a deterministic hash of (seed, sensor, stamp) against the factor, so on average the
   // factor's fraction of the samples pass, independently per sample; always at 1, never at 0.
   bool delivers(SensorId id, TimeUs sample_stamp_us) const;
+  // The same for one of several IMUs, by name: the lowest factor of the active faults on every
+  // IMU and on that one. `index` (the IMU's place on the vehicle) decorrelates the IMUs' drops;
+  // index 0 drops exactly the samples delivers(SensorId::Imu, stamp) drops.
+  double imuRateFactor(std::string_view imu) const;
+  bool deliversImu(std::string_view imu, std::size_t index, TimeUs sample_stamp_us) const;
 
   TimeUs now() const { return now_us_; }
   // Rotor-wash dust density at the centre of its cloud (0 .. 1).
@@ -161,6 +169,7 @@ class Environment {
   std::vector<double> darkness_active_;  // per region: 1 active, 0 not
   std::vector<double> featureless_active_;
   std::array<double, kSensorCount> rate_factor_{};
+  std::vector<double> imu_fault_factor_;  // per sensor fault naming an IMU: its factor now, or 1
   double wash_density_ = 0.0;
   Region wash_region_;
 };

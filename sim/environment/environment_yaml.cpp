@@ -129,6 +129,11 @@ EnvironmentSpec parseEnvironment(const std::string& mission_yaml_text, const std
     f.sensor = *id;
     f.window = readWindow(s);
     s.number("rate_factor", f.rate_factor, 0.0, 1.0);
+    if (s.node()["imu"]) {
+      if (f.sensor != SensorId::Imu)
+        s.failKey(s.node()["imu"], "imu", "only a fault of sensor imu names an IMU");
+      f.imu = s.text("imu", true);
+    }
     spec.sensor_faults.push_back(f);
   });
   r.finish();

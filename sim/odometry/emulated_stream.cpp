@@ -90,8 +90,12 @@ double EmulatedStream::qualityOf(const EnvironmentConditions& c, double height_m
          ramp(c.texture_scale, f.texture_min, f.texture_full);
 }
 
+double EmulatedStream::imuRate(const Environment& env) const {
+  return spec_.imu.empty() ? env.sensorRateFactor(SensorId::Imu) : env.imuRateFactor(spec_.imu);
+}
+
 bool EmulatedStream::sensorsDeliver(const Environment& env, TimeUs stamp_us) const {
-  if (uses_imu_ && env.sensorRateFactor(SensorId::Imu) <= 0.0) return false;
+  if (uses_imu_ && imuRate(env) <= 0.0) return false;
   return env.delivers(primary_, stamp_us);
 }
 
@@ -101,8 +105,7 @@ bool EmulatedStream::initAllowed(const EmulatedTruth& truth, const EnvironmentCo
   const bool slow = truth.landed || truth.v_world.norm() <= r.max_speed_m_s;
   return slow && c.dust_density <= r.max_dust && c.light_scale >= r.min_light &&
          c.texture_scale >= r.min_texture && quality_ >= spec_.failure.degraded_quality &&
-         env.sensorRateFactor(primary_) > 0.0 &&
-         (!uses_imu_ || env.sensorRateFactor(SensorId::Imu) > 0.0);
+         env.sensorRateFactor(primary_) > 0.0 && (!uses_imu_ || imuRate(env) > 0.0);
 }
 
 void EmulatedStream::initialise(const EmulatedTruth& truth) {

@@ -100,6 +100,9 @@ struct EmulatedStreamSpec {
   EmulatedFailure failure;
   EmulatedMetrics metrics;
   EmulatedReinit reinit;
+  // The IMU an inertial kind (vio, lio) integrates, by name, when the vehicle has several: a fault
+  // on it stops the stream. Empty: faults on every IMU do.
+  std::string imu;
 };
 
 // The defaults of a kind (docs/sim_odometry.md says where the numbers come from).
@@ -161,6 +164,8 @@ class EmulatedStream {
   bool initAllowed(const EmulatedTruth& truth, const EnvironmentConditions& c,
                    const Environment& env) const;
   bool sensorsDeliver(const Environment& env, TimeUs stamp_us) const;
+  // Rate factor of the IMU this stream integrates (spec().imu; every IMU when unnamed).
+  double imuRate(const Environment& env) const;
   void initialise(const EmulatedTruth& truth);
   void measure(const EmulatedTruth& truth, const EnvironmentConditions& c, const Environment& env);
   void propagate(const EmulatedTruth& truth, double degrade);

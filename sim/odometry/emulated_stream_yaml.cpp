@@ -92,6 +92,7 @@ std::vector<EmulatedStreamSpec> parseEmulatedStreams(const std::string& mission_
       r.failKey(r.node()["name"], "name", "duplicate stream name '" + name + "'");
     }
     EmulatedStreamSpec spec = defaultSpec(readKind(r), name);
+    if (r.node()["imu"]) spec.imu = r.text("imu", true);
     readOverrides(r, spec);
     r.finish();
     const std::string problem = checkEmulatedSpec(spec);

@@ -164,6 +164,48 @@ TEST(ExploreDarkness, LandsAtOnceStaysPutAndNeverCallsAnywhereHome) {
   EXPECT_LT(moved, 0.05);
 }
 
+// The first events.csv row of `kind` about `subject` at or after t_s: its time, or none.
+std::optional<double> firstEvent(const ExploreResult& r, const std::string& kind,
+                                 const std::string& subject, double t_s = 0.0) {
+  for (const std::string& row : r.event_log) {
+    const std::size_t c1 = row.find(',');
+    const double t = std::stod(row.substr(0, c1));
+    if (t >= t_s &&
+        row.compare(c1 + 1, kind.size() + subject.size() + 2, kind + "," + subject + ",") == 0)
+      return t;
+  }
+  return std::nullopt;
+}
+
+TEST(ExploreImuOutage, ASpareImuCarriesOnAndTheAutopilotLandsFromCruiseWhenAllAreLost) {
+  const ExploreMission m = loadExploreMission(kDir + "/mine_entrance_imu_outage.yaml");
+  const ExploreResult r = flownWithoutACrash(m);
+  // hero_a dies at 25 s: HeRO integrates hero_b at once, follows the LIO, and keeps exploring.
+  const auto switched = firstEvent(r, "imu_switch", "hero_b");
+  ASSERT_TRUE(switched.has_value());
+  EXPECT_NEAR(*switched, 25.0, 0.1);
+  for (const ExploreRow& row : r.rows) {
+    if (row.t_s > 25.0 && row.t_s < 44.9) {
+      ASSERT_TRUE(row.quality.att) << row.t_s;
+      ASSERT_EQ(row.best_service, "Global") << row.t_s;
+    }
+  }
+  const auto explore = spansOf(r, "ExploreGlobal");
+  ASSERT_FALSE(explore.empty());
+  EXPECT_GT(explore[0]->end_s, 44.9) << "exploring on through the first outage";
+  // hero_b out at 45 s too: no IMU left, the tree lands open loop from cruise, on the autopilot.
+  const auto open_loop = spansOf(r, "OpenLoopLand");
+  ASSERT_EQ(open_loop.size(), 1u);
+  EXPECT_NEAR(open_loop[0]->start_s, 45.0, 0.3);
+  EXPECT_EQ(open_loop[0]->status, "SUCCESS");
+  ASSERT_FALSE(r.touchdowns.empty());
+  for (const sim::Touchdown& t : r.touchdowns) EXPECT_LT(t.vertical_speed_m_s, 0.5);
+  // After 20 s untracked the frame broke: no "home" in the new frame, so no SUCCESS.
+  EXPECT_EQ(r.frame_breaks, 1u);
+  EXPECT_NE(r.tree_status, "SUCCESS");
+  EXPECT_LT(r.max_position_error_m, 1.0) << "Good positions, each frame measured in itself";
+}
+
 TEST(ExploreRepeatedDust, RetriesAreBoundedAndTheTreeLandsForGood) {
   std::string text = fly::readMissionFile(kDir + "/mine_entrance_dust.yaml");
   const std::string blast = "    - name: blast";

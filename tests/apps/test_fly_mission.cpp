@@ -149,3 +149,55 @@ TEST(FlyMission, BadLocalSegmentsNameTheLineAndKey) {
 
 }  // namespace
 }  // namespace hero::fly
+
+namespace hero::fly {
+namespace {
+
+const std::string kLand = "setpoints:\n  - {type: takeoff, height_m: 1}\n";
+
+TEST(FlyMission, ImusHeroVotesOverAndTheAutopilotsOwn) {
+  const FlyMission m = parseFlyMission(mission("imus:\n"
+                                               "  - {name: a, gyro_bias_rad_s: [0.01, 0, 0]}\n"
+                                               "  - {name: b, accel_bias_m_s2: [0, 0.1, 0]}\n"
+                                               "  - {name: fcu}\n"
+                                               "autopilot: {imu: fcu}\n"
+                                               "resiliency:\n  imu: {sources: [a, b]}\n" +
+                                               kLand),
+                                       kDir + "/t.yaml");
+  ASSERT_EQ(m.imus.size(), 3u);
+  EXPECT_EQ(m.imus[0].name, "a");
+  EXPECT_DOUBLE_EQ(m.imus[0].initial_gyro_bias_rad_s.x(), 0.01);
+  EXPECT_DOUBLE_EQ(m.imus[1].initial_accel_bias_m_s2.y(), 0.1);
+  EXPECT_EQ(m.autopilot_imu, "fcu");
+  EXPECT_EQ(m.resiliency.imu.sources, (std::vector<std::string>{"a", "b"}));
+  // The VIO integrates the first IMU HeRO reads unless it names its own.
+  ASSERT_EQ(m.emulated_streams.size(), 1u);
+  EXPECT_EQ(m.emulated_streams[0].imu, "a");
+  // Without the keys: one IMU named imu, the attitude loop on HeRO's attitude.
+  const FlyMission plain = parseFlyMission(mission(kLand), kDir + "/t.yaml");
+  ASSERT_EQ(plain.imus.size(), 1u);
+  EXPECT_EQ(plain.imus[0].name, "imu");
+  EXPECT_TRUE(plain.autopilot_imu.empty());
+}
+
+TEST(FlyMission, AnImuNamedThatTheVehicleDoesNotCarryNamesTheLine) {
+  const std::string imus = "imus:\n  - {name: a}\n  - {name: b}\n";
+  EXPECT_THAT(errorOf(mission(imus + "autopilot: {imu: c}\n" + kLand)),
+              HasSubstr("t.yaml:11: autopilot.imu: no IMU named 'c' on the vehicle (imus: a, b)"));
+  EXPECT_THAT(errorOf(mission(imus + "resiliency:\n  imu: {sources: [a, x]}\n" + kLand)),
+              HasSubstr("t.yaml:12: resiliency.imu.sources: no IMU named 'x'"));
+  EXPECT_THAT(errorOf(mission(imus +
+                              "environment:\n  sensor_faults:\n"
+                              "    - {sensor: imu, imu: z, start_s: 1}\n" +
+                              kLand)),
+              HasSubstr("t.yaml:13: environment.sensor_faults[0].imu: no IMU named 'z'"));
+  EXPECT_THAT(errorOf(mission("imus:\n  - {name: a}\n  - {name: a}\n" + kLand)),
+              HasSubstr("duplicate IMU name 'a'"));
+  EXPECT_THAT(errorOf(mission("environment:\n  sensor_faults:\n"
+                              "    - {sensor: lidar, imu: imu, start_s: 1}\n" +
+                              kLand)),
+              HasSubstr("only a fault of sensor imu names an IMU"));
+}
+
+}  // namespace
+}  // namespace hero::fly

@@ -68,11 +68,14 @@ struct Bench {
     return heroStateOf(q);
   };
   bool pass_contact = false;  // hand the simulator's floor contact to the controller
+  // The autopilot's own attitude, when a test gives the vehicle one.
+  std::function<AutopilotAttitude()> autopilot;
 
   // One controller period: update, then the vehicle flies the command for kTickUs.
   void tick(const ControlSetpoint& sp) {
     const ContactHint contact{pass_contact, s.on_floor};
-    last = fc.update(perceive(s), sp, s.stamp_us, contact);
+    last = fc.update(perceive(s), sp, s.stamp_us, contact,
+                     autopilot ? autopilot() : AutopilotAttitude{});
     if (last.motors_armed) {
       s = quad.step(s, sim::BodyWrench{last.thrust_n, last.torque_body_nm}, kTickUs);
     } else {

@@ -11,6 +11,7 @@ hero_add_test(test_estimation_core MODULE estimation
     ${CMAKE_CURRENT_LIST_DIR}/test_resiliency_logic.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test_resiliency_dead_reckoning.cpp
     ${CMAKE_CURRENT_LIST_DIR}/test_frames.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/test_imu_vote.cpp
   LIBS hero_estimation yaml-cpp)
 # Counts heap allocations with a replaced global operator new, so it needs an executable of its own.
 hero_add_test(test_estimation_no_alloc MODULE estimation

@@ -134,9 +134,11 @@ TEST(EnvironmentLight, DarknessAndFeaturelessRegionsActInTheirWindows) {
 TEST(EnvironmentSensors, DropoutWindowsAndRateFactors) {
   EnvironmentSpec spec;
   spec.seed = 3;
-  spec.sensor_faults.push_back({SensorId::Lidar, {fromSeconds(10), fromSeconds(5)}, 0.0});
-  spec.sensor_faults.push_back({SensorId::StereoCamera, {fromSeconds(20), fromSeconds(10)}, 0.5});
-  spec.sensor_faults.push_back({SensorId::StereoCamera, {fromSeconds(25), fromSeconds(2)}, 0.2});
+  spec.sensor_faults.push_back({SensorId::Lidar, {fromSeconds(10), fromSeconds(5)}, 0.0, ""});
+  spec.sensor_faults.push_back(
+      {SensorId::StereoCamera, {fromSeconds(20), fromSeconds(10)}, 0.5, ""});
+  spec.sensor_faults.push_back(
+      {SensorId::StereoCamera, {fromSeconds(25), fromSeconds(2)}, 0.2, ""});
   Environment env(spec);
   env.step(fromSeconds(9.999), kFar, 5.0, 1.0);
   EXPECT_EQ(env.sensorRateFactor(SensorId::Lidar), 1.0);
@@ -174,7 +176,7 @@ TEST(EnvironmentSensors, DropoutWindowsAndRateFactors) {
 
 TEST(EnvironmentSensors, DecimationIsDeterministicPerSeed) {
   EnvironmentSpec spec;
-  spec.sensor_faults.push_back({SensorId::RangeFinder, {}, 0.5});
+  spec.sensor_faults.push_back({SensorId::RangeFinder, {}, 0.5, ""});
   Environment a(spec), b(spec);
   spec.seed = 99;
   Environment c(spec);
@@ -202,4 +204,42 @@ TEST(EnvironmentStep, RejectsTimeGoingBackwardsAndNonFiniteInput) {
   EXPECT_EQ(c.dust_density, 0.0);
   EXPECT_EQ(c.light_scale, 1.0);
   EXPECT_EQ(c.texture_scale, 1.0);
+}
+
+TEST(EnvironmentSensors, AFaultNamingOneImuStopsThatImuOnlyAndAnUnnamedOneStopsEvery) {
+  EnvironmentSpec spec;
+  spec.seed = 5;
+  SensorFault one{SensorId::Imu, {fromSeconds(10), fromSeconds(5)}, 0.0, "hero_a"};
+  SensorFault half{SensorId::Imu, {fromSeconds(20), fromSeconds(5)}, 0.5, "hero_b"};
+  SensorFault every{SensorId::Imu, {fromSeconds(30), fromSeconds(5)}, 0.0, ""};
+  spec.sensor_faults = {one, half, every};
+  Environment env(spec);
+  env.step(fromSeconds(12), kFar, 5.0, 1.0);
+  EXPECT_EQ(env.imuRateFactor("hero_a"), 0.0);
+  EXPECT_EQ(env.imuRateFactor("hero_b"), 1.0);
+  EXPECT_EQ(env.sensorRateFactor(SensorId::Imu), 1.0) << "the unnamed factor: every IMU's";
+  EXPECT_FALSE(env.deliversImu("hero_a", 0, fromSeconds(12)));
+  EXPECT_TRUE(env.deliversImu("hero_b", 1, fromSeconds(12)));
+  // A rate drop on one IMU: about half of its samples, independently of the others'.
+  int passed = 0;
+  for (TimeUs t = fromSeconds(20); t < fromSeconds(25); t += 5'000) {
+    env.step(t, kFar, 5.0, 1.0);
+    const bool b = env.deliversImu("hero_b", 1, t);
+    passed += b;
+  }
+  EXPECT_NEAR(passed, 500, 60);
+  EXPECT_TRUE(env.deliversImu("hero_a", 0, fromSeconds(24)));
+  env.step(fromSeconds(31), kFar, 5.0, 1.0);
+  for (const char* name : {"hero_a", "hero_b", "fcu"}) {
+    EXPECT_EQ(env.imuRateFactor(name), 0.0) << name;
+    EXPECT_FALSE(env.deliversImu(name, 2, fromSeconds(31))) << name;
+  }
+  // Index 0 drops exactly the samples the single-IMU call drops.
+  EnvironmentSpec flaky;
+  flaky.seed = 9;
+  flaky.sensor_faults = {{SensorId::Imu, {0, fromSeconds(10)}, 0.5, ""}};
+  Environment e2(flaky);
+  e2.step(fromSeconds(1), kFar, 5.0, 1.0);
+  for (TimeUs t = fromSeconds(1); t < fromSeconds(2); t += 5'000)
+    EXPECT_EQ(e2.deliversImu("imu", 0, t), e2.delivers(SensorId::Imu, t)) << t;
 }
