@@ -20,8 +20,8 @@ enum class EventKind : std::uint8_t {
   Inconsistent = 6,  // streams disagree and no vote can isolate the outlier (two streams)
   Rejected = 7,      // a sample was rejected at the boundary (invalid input)
   ImuHealth = 8,     // the IMU changed between good and bad
-  Frame = 9,  // a stream's frames: world levelled or verified, a body-frame mismatch named
-  ImuSwitch = 10,  // HeRO integrates another of its IMUs (stream = the new IMU; reason: the old)
+  Frame = 9,         // a stream's frames: world levelled or verified, a body-frame mismatch named
+  ImuSwitch = 10,    // HeRO integrates another of its IMUs (stream = the new IMU; reason: the old)
 };
 
 const char* toString(EventKind k);
