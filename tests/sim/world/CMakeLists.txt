@@ -4,3 +4,9 @@ hero_add_test(test_sim_world MODULE sim
   LIBS hero_sim_world)
 target_compile_definitions(test_sim_world PRIVATE
   HERO_WORLDS_DIR="${PROJECT_SOURCE_DIR}/missions/worlds")
+# deep_mine on its own: its load and flood fills stay out of test_sim_world's process.
+hero_add_test(test_sim_world_deep_mine MODULE sim
+  SOURCES test_deep_mine.cpp
+  LIBS hero_sim_world)
+target_compile_definitions(test_sim_world_deep_mine PRIVATE
+  HERO_WORLDS_DIR="${PROJECT_SOURCE_DIR}/missions/worlds")

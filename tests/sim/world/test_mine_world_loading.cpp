@@ -116,7 +116,7 @@ TEST(MineWorldLoading, MalformedYamlAndMissingFile) {
 }
 
 TEST(MineWorldLoading, ShippedWorldsParse) {
-  for (const char* name : {"test_tunnel", "mine_entrance"}) {
+  for (const char* name : {"test_tunnel", "mine_entrance", "deep_mine"}) {
     const MineDescription d =
         loadMineDescription(std::string(HERO_WORLDS_DIR) + "/" + name + ".yaml");
     EXPECT_EQ(d.name, name);
