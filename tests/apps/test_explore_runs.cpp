@@ -164,7 +164,8 @@ TEST(ExploreDarkness, LandsAtOnceStaysPutAndNeverCallsAnywhereHome) {
   EXPECT_LT(moved, 0.05);
 }
 
-// The first events.csv row of `kind` about `subject` at or after t_s: its time, or none.
+// The first events.csv row of `kind` about `subject` at or after t_s: its time, or none. `subject`
+// may go on with the from and to columns ("vio,Healthy,Failed").
 std::optional<double> firstEvent(const ExploreResult& r, const std::string& kind,
                                  const std::string& subject, double t_s = 0.0) {
   for (const std::string& row : r.event_log) {
@@ -204,6 +205,52 @@ TEST(ExploreImuOutage, ASpareImuCarriesOnAndTheAutopilotLandsFromCruiseWhenAllAr
   EXPECT_EQ(r.frame_breaks, 1u);
   EXPECT_NE(r.tree_status, "SUCCESS");
   EXPECT_LT(r.max_position_error_m, 1.0) << "Good positions, each frame measured in itself";
+}
+
+TEST(ExploreDenseDust, AllButTheFlowBlindedLandsOnAttitudeKeepsTheFrameAndFinishesAtHome) {
+  const ExploreMission m = loadExploreMission(kDir + "/mine_entrance_dense_dust.yaml");
+  const ExploreResult r = flownWithoutACrash(m);
+  // The VIO and the LIO both fail within 2 s of the blast (60 s); Global is lost.
+  const auto vio_failed = firstEvent(r, "transition", "vio,Healthy,Failed", 59.0);
+  const auto lio_failed = firstEvent(r, "transition", "lio,Healthy,Failed", 59.0);
+  ASSERT_TRUE(vio_failed && lio_failed);
+  EXPECT_LT(std::max(*vio_failed, *lio_failed), 63.0);
+  const auto lost = firstGlobalLossAfter(r, 59.0);
+  ASSERT_TRUE(lost.has_value());
+  // The fail-safe landing on attitude, soft; one recovery; back in the air on Global.
+  const auto landings = spansOf(r, "AttitudeLand");
+  ASSERT_GE(landings.size(), 2u);
+  EXPECT_NEAR(landings[0]->start_s, *lost + 3.0, 0.5);
+  EXPECT_EQ(r.recoveries, 1);
+  EXPECT_EQ(r.takeoffs, 2);
+  for (const sim::Touchdown& t : r.touchdowns) EXPECT_LT(t.vertical_speed_m_s, 0.5);
+  // The flow tracked the motion all along: no frame break, the map and home kept.
+  EXPECT_EQ(r.frame_breaks, 0u);
+  EXPECT_EQ(r.tree_status, "SUCCESS");
+  EXPECT_LT(lastTouchdownFromStart(m, r), 2.0);
+  EXPECT_LT(r.max_position_error_m, 1.5);
+}
+
+TEST(ExploreFeatureless, TwoStreamsLostInAShotcreteStretchTheLioCarriesGlobalThrough) {
+  const ExploreMission m = loadExploreMission(kDir + "/mine_entrance_featureless.yaml");
+  const ExploreResult r = flownWithoutACrash(m);
+  const auto vio_failed = firstEvent(r, "transition", "vio,Healthy,Failed");
+  const auto flow_failed = firstEvent(r, "transition", "flow,Healthy,Failed");
+  ASSERT_TRUE(vio_failed && flow_failed);
+  EXPECT_LT(std::abs(*vio_failed - *flow_failed), 1.0) << "together, entering the stretch";
+  ASSERT_TRUE(firstEvent(r, "switch", "lio").has_value());
+  // Global never dropped in the air: no fail-safe landing, one landing, at home.
+  for (const ExploreRow& row : r.rows) {
+    if (!row.on_floor && row.t_s > 15.0 && row.action == "ExploreGlobal") {
+      ASSERT_EQ(row.best_service, "Global") << row.t_s;
+    }
+  }
+  EXPECT_TRUE(spansOf(r, "WallFollow").empty());
+  ASSERT_EQ(r.touchdowns.size(), 1u);
+  EXPECT_LT(r.touchdowns[0].vertical_speed_m_s, 0.5);
+  EXPECT_EQ(r.tree_status, "SUCCESS");
+  EXPECT_LT(lastTouchdownFromStart(m, r), 1.0);
+  EXPECT_LT(r.max_position_error_m, 0.5);
 }
 
 TEST(ExploreRepeatedDust, RetriesAreBoundedAndTheTreeLandsForGood) {

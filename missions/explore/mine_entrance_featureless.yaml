@@ -1,0 +1,37 @@
+# hero explore: a featureless stretch of the mine_entrance adit, with all three streams. Between
+# x = 22 and 52 m the walls and the floor are smooth shotcrete: the forward stereo VIO and the
+# downward optical flow lose their texture there and fail together (two of the three streams at
+# once), while the LIO, which registers the geometry, carries on. HeRO follows the LIO through the
+# stretch, asks the VIO and the flow to re-initialise, and takes them back once out of it; Global
+# never drops, so the mission tree explores on, flies home and lands there: SUCCESS.
+# Format: docs/hero_explore.md.
+name: mine_entrance_featureless
+world: ../worlds/mine_entrance.yaml
+tree: ../../trees/mine_exploration.xml
+seed: 1
+start: {x_m: 60.0, y_m: 2.5, yaw_deg: 0}
+max_duration_s: 400
+exploration: {max_duration_s: 120, home_reserve_s: 20, cruise_speed_m_s: 0.7}
+
+resiliency:
+  selection: ranked
+  imu: {nominal_rate_hz: 200}
+  imu_rate_output: true
+stream_defaults:
+  rate: {min_fraction: 0.5, window_s: 1.0, gap_periods: 3.0, recover_hold_s: 1.0}
+  jump: {max_speed_m_s: 4.0, position_margin_m: 0.1, max_angular_rate_rad_s: 3.0, attitude_margin_rad: 0.1}
+  reinit: {max_attempts: 6, backoff_s: 1.0, backoff_factor: 1.5, timeout_s: 20.0, probation_s: 2.0}
+streams:
+  - {name: vio, rank: 0, nominal_rate_hz: 20, provides: [position, attitude, velocity, angular_rate]}
+  - {name: lio, rank: 1, nominal_rate_hz: 10, provides: [position, attitude, velocity, angular_rate]}
+  - {name: flow, rank: 2, nominal_rate_hz: 20, provides: [velocity, height, vertical_velocity]}
+emulated_streams:
+  - {name: vio, kind: vio}
+  - {name: lio, kind: lio}
+  - {name: flow, kind: flow, reinit: {auto: true}}
+
+environment:
+  featureless:
+    - name: shotcrete
+      box: {min: [22, -10, -10], max: [52, 10, 10], edge_m: 2}
+      texture_scale: 0.03
