@@ -38,6 +38,20 @@ target_link_libraries(hero_explore
           yaml-cpp
           nlohmann_json::nlohmann_json)
 
+# hero_campaign: seeded fault campaigns of explore runs (expansion, fault draws, the report over
+# run folders); the process pool is the command's.
+add_library(hero_campaign
+  campaign/campaign_spec.cpp
+  campaign/fault_draw.cpp
+  campaign/campaign_plan.cpp
+  campaign/run_outcome.cpp
+  campaign/campaign_report.cpp
+)
+hero_target_defaults(hero_campaign)
+target_link_libraries(hero_campaign
+  PUBLIC hero_explore hero_sim_world
+  PRIVATE hero_lcmtypes yaml-cpp nlohmann_json::nlohmann_json)
+
 add_executable(hero
   hero/main.cpp
   hero/arguments.cpp
@@ -45,7 +59,9 @@ add_executable(hero
   hero/export_map_command.cpp
   hero/fly_command.cpp
   hero/explore_command.cpp
+  hero/campaign_command.cpp
 )
 hero_target_defaults(hero)
-target_link_libraries(hero PRIVATE hero_replay hero_fly hero_explore hero_sim_ground_truth)
+target_link_libraries(hero PRIVATE hero_replay hero_fly hero_explore hero_campaign hero_sim_ground_truth
+                           nlohmann_json::nlohmann_json)
 add_subdirectory(hero_tree)

@@ -10,5 +10,6 @@ int replayCommand(const std::vector<std::string>& args);
 int exportMapCommand(const std::vector<std::string>& args);
 int flyCommand(const std::vector<std::string>& args);
 int exploreCommand(const std::vector<std::string>& args);
+int campaignCommand(const std::vector<std::string>& args);
 
 }  // namespace hero::app

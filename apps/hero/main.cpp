@@ -32,6 +32,17 @@ void usage(std::FILE* to) {
       "      the loop; write DIR/summary.json, state.csv, events.csv, map.bt and tree.btlog.\n"
       "      Exit code 1 when the vehicle crashed, 3 when the tree did not succeed (landed\n"
       "      for good, max_duration_s reached, or a tick error).\n"
+      "  campaign CAMPAIGN.yaml --out DIR [-j N] [--quiet]\n"
+      "      Expand a campaign (explore missions x stacks x seeds, faults drawn per seed) into\n"
+      "      runs, make them with N worker processes (each an ordinary `hero explore`), and\n"
+      "      write DIR/campaign.json and DIR/campaign.md. Ctrl-C stops the runs and reports\n"
+      "      the finished ones.\n"
+      "  campaign plan CAMPAIGN.yaml --out DIR\n"
+      "      Write the expansion only: DIR/plan.json, DIR/runs/<id>/mission.yaml and\n"
+      "      DIR/commands.txt (one shell command per run, for GNU parallel or a job array).\n"
+      "  campaign report DIR\n"
+      "      Aggregate the finished run folders of DIR/plan.json into DIR/campaign.json and\n"
+      "      DIR/campaign.md.\n"
       "  export-map WORLD.yaml --out MAP.bt [--resolution M] [--wall-thickness M] [--quiet]\n"
       "      Write the ground-truth occupancy of a simulated mine (missions/worlds/*.yaml) as an\n"
       "      OctoMap .bt file: free space free, a shell of rock occupied (default 0.2 m voxels,\n"
@@ -55,6 +66,7 @@ int main(int argc, char** argv) {
     if (command == "replay") return hero::app::replayCommand(rest);
     if (command == "fly") return hero::app::flyCommand(rest);
     if (command == "explore") return hero::app::exploreCommand(rest);
+    if (command == "campaign") return hero::app::campaignCommand(rest);
     if (command == "export-map") return hero::app::exportMapCommand(rest);
     if (command == "help" || command == "--help" || command == "-h") {
       usage(stdout);
