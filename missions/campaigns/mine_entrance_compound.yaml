@@ -1,0 +1,52 @@
+# hero campaign: compound faults in the mine_entrance adit, HeRO (VIO + LIO + flow) against the
+# single-stream baselines on the same seeds. Each seed draws each fault below with its
+# probability (from the campaign seed and the run seed, the same for every stack); a seed that
+# draws none is fault-free. The vehicle starts at x = 60 m of the adit and explores about 30 m
+# either way, so the regional faults are placed along the adit between 40 and 85 m from the
+# portal. Format: docs/hero_campaign.md.
+name: mine_entrance_compound
+seed: 2027
+missions: [../explore/mine_entrance_campaign.yaml]
+seeds: {count: 100, first: 1}
+stacks:
+  - {name: hero, streams: [vio, lio, flow]}
+  - {name: vio_only, streams: [vio]}
+  - {name: lio_only, streams: [lio]}
+  - {name: flow_only, streams: [flow]}
+faults:
+  - kind: dust_cloud          # a blast or a passing truck: dense dust over part of the adit
+    probability: 0.3
+    where: {drifts: {segments: [adit], along_m: [40, 85], height_m: 1.5}, radius_m: [4, 10],
+            edge_m: [0, 3]}
+    start_s: [20, 70]
+    rise_s: [1, 3]
+    duration_s: [5, 20]       # at the peak
+    settle_s: [3, 8]
+    peak_density: [0.5, 0.95]
+  - kind: darkness            # the lamps fail mine-wide: VIO and flow blind together
+    probability: 0.15
+    where: {mine_wide: true}
+    start_s: [20, 60]
+    duration_s: [10, 40]
+    light_scale: [0, 0.1]
+  - kind: featureless         # a shotcreted stretch
+    probability: 0.2
+    where: {drifts: {segments: [adit], along_m: [45, 80]}, radius_m: [5, 12]}
+    start_s: [0, 40]
+    duration_s: [20, 80]
+    texture_scale: [0.05, 0.3]
+  - kind: sensor_dropout      # a driver or a cable: one sensor stops for a few seconds
+    probability: 0.15
+    sensors: [stereo_camera, lidar, range_finder]
+    start_s: [20, 70]
+    duration_s: [1, 5]
+    rate_factor: 0
+  - kind: stream_crash        # an odometry process dies and is restarted
+    probability: 0.15
+    streams: [vio, lio, flow]
+    start_s: [20, 70]
+    duration_s: [1, 3]
+  - kind: imu_outage          # the IMU drops out in flight (docs/hero_explore.md, Known limits)
+    probability: 0.05
+    start_s: [20, 60]
+    duration_s: [0.5, 2]

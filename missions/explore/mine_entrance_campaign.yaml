@@ -1,0 +1,29 @@
+# hero campaign: the base mission of missions/campaigns/mine_entrance_compound.yaml. The calm
+# mine_entrance exploration (120 s budget, home reserve 20 s, 0.7 m/s) with all three emulated
+# streams, VIO (rank 0), LIO (rank 1) and flow + range finder (rank 2), and no fault of its own:
+# the campaign keeps the streams of each stack and merges the faults it draws per seed into
+# `environment:`. Also flies as it is. Formats: docs/hero_explore.md, docs/hero_campaign.md.
+name: mine_entrance_campaign
+world: ../worlds/mine_entrance.yaml
+tree: ../../trees/mine_exploration.xml
+seed: 1
+start: {x_m: 60.0, y_m: 2.5, yaw_deg: 0}
+max_duration_s: 400
+exploration: {max_duration_s: 120, home_reserve_s: 20, cruise_speed_m_s: 0.7}
+
+resiliency:
+  selection: ranked
+  imu: {nominal_rate_hz: 200}
+  imu_rate_output: true
+stream_defaults:
+  rate: {min_fraction: 0.5, window_s: 1.0, gap_periods: 3.0, recover_hold_s: 1.0}
+  jump: {max_speed_m_s: 4.0, position_margin_m: 0.1, max_angular_rate_rad_s: 3.0, attitude_margin_rad: 0.1}
+  reinit: {max_attempts: 6, backoff_s: 1.0, backoff_factor: 1.5, timeout_s: 20.0, probation_s: 2.0}
+streams:
+  - {name: vio, rank: 0, nominal_rate_hz: 20, provides: [position, attitude, velocity, angular_rate]}
+  - {name: lio, rank: 1, nominal_rate_hz: 10, provides: [position, attitude, velocity, angular_rate]}
+  - {name: flow, rank: 2, nominal_rate_hz: 20, provides: [velocity, height, vertical_velocity]}
+emulated_streams:
+  - {name: vio, kind: vio}
+  - {name: lio, kind: lio}
+  - {name: flow, kind: flow, reinit: {auto: true}}
