@@ -18,3 +18,29 @@ hero_add_test(test_explore MODULE apps
   SOURCES test_explore_mission.cpp test_explore_runs.cpp test_explore_outputs.cpp
   LIBS hero_explore hero_lcmtypes hero_bt_xml)
 target_compile_definitions(test_explore PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# hero campaign: campaign files, expansion and fault draws, generated missions, the report over
+# hand-made run folders (test_campaign); whole campaigns of short explore runs made by
+# `hero campaign -j 2`, stopped by SIGTERM, and made by GNU parallel from commands.txt with the
+# same campaign.json (test_campaign_runs, which runs the hero binary).
+hero_add_test(test_campaign MODULE apps
+  SOURCES test_campaign.cpp
+  LIBS hero_campaign hero_lcmtypes nlohmann_json::nlohmann_json)
+target_compile_definitions(test_campaign PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(test_campaign_runs test_campaign_runs.cpp)
+hero_target_defaults(test_campaign_runs)
+target_link_libraries(test_campaign_runs PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gmock
+                                                 GTest::gtest_main)
+target_compile_definitions(test_campaign_runs PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HERO_BINARY="$<TARGET_FILE:hero>"
+                           CAMPAIGN_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/campaign_runs")
+add_dependencies(test_campaign_runs hero)
+# The GNU-parallel run compares its campaign.json with the one `hero campaign -j 2` made.
+foreach(name TwoWorkersMakeEveryRunAndReport GnuParallelFromCommandsTxtGivesTheSameCampaignJson
+             SigtermStopsTheRunsAndReportsTheFinishedOnesAsIncomplete)
+  add_test(NAME CampaignRuns.${name} COMMAND test_campaign_runs --gtest_filter=CampaignRuns.${name})
+  set_tests_properties(CampaignRuns.${name} PROPERTIES LABELS apps TIMEOUT 120)
+endforeach()
+set_tests_properties(CampaignRuns.TwoWorkersMakeEveryRunAndReport PROPERTIES FIXTURES_SETUP campaign_j2)
+set_tests_properties(CampaignRuns.GnuParallelFromCommandsTxtGivesTheSameCampaignJson PROPERTIES
+                     FIXTURES_REQUIRED campaign_j2)
