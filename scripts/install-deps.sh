@@ -23,6 +23,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # hero-tree draw renders trees with Graphviz dot
   graphviz
+  # hero campaign's runs under GNU parallel (commands.txt); a ctest runs it
+  parallel
 )
 
 missing=()

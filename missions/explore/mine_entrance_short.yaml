@@ -1,13 +1,17 @@
 # hero campaign: a short base mission for the campaign tests (tests/apps/test_campaign*.cpp):
-# mine_entrance_campaign with a 25 s exploration budget (home reserve 10 s), so a run takes a few
-# seconds of wall time: wait for Global, take off, explore a little, fly home, land (SUCCESS in
-# calm air). Formats: docs/hero_explore.md, docs/hero_campaign.md.
+# mine_entrance_campaign with a 25 s exploration budget (home reserve 10 s) and a 1 s end hold,
+# so a run takes a few seconds of wall time: wait for Global, take off, explore a little, fly
+# home, land (SUCCESS in calm air). With an 18 s budget seed 2 could not fly home: "goal ... is in
+# collision (or too close to unknown space)", the space around home having been seen from closer
+# than map_min_range_m only; the tree landed away from home, FAILURE. Formats:
+# docs/hero_explore.md, docs/hero_campaign.md.
 name: mine_entrance_short
 world: ../worlds/mine_entrance.yaml
 tree: ../../trees/mine_exploration.xml
 seed: 1
 start: {x_m: 60.0, y_m: 2.5, yaw_deg: 0}
 max_duration_s: 90
+end_hold_s: 1
 exploration: {max_duration_s: 25, home_reserve_s: 10, cruise_speed_m_s: 0.7}
 
 resiliency:
