@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -107,8 +108,7 @@ FaultDistribution readFault(Reader& r) {
                   "' (expected dust_cloud, darkness, featureless, sensor_dropout, stream_crash or "
                   "imu_outage)");
   }
-  r.toNumber(r.require("probability"), "probability", 0.0, 1.0);
-  r.number("probability", f.probability, 0.0, 1.0);
+  f.probability = r.toNumber(r.require("probability"), "probability", 0.0, 1.0);
   range(r, "start_s", f.start_s, 0.0, kMaxTimeS);
   range(r, "duration_s", f.duration_s, 0.0, kMaxTimeS);
   if (isRegional(f.kind)) readWhere(r, f.where);
@@ -171,7 +171,7 @@ CampaignSpec parseCampaign(const std::string& yaml_text, const std::string& file
   c.source = std::filesystem::absolute(file).lexically_normal().string();
   c.name = r.text("name", true);
   std::uint32_t seed = 1;
-  r.toNumber(r.require("seed"), "seed", 0.0, 4294967295.0);
+  r.require("seed");
   r.count("seed", seed, 4294967295u);
   c.seed = seed;
 
@@ -194,7 +194,7 @@ CampaignSpec parseCampaign(const std::string& yaml_text, const std::string& file
   }
 
   r.section("seeds", [&](Reader& s) {
-    s.toNumber(s.require("count"), "count", 1.0, 100000.0);
+    s.require("count");
     s.count("count", c.seed_count, 100000u);
     if (c.seed_count == 0) s.failKey(s.get("count"), "count", "at least 1");
     std::uint32_t first = 1;
