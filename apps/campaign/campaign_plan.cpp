@@ -6,11 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
+#include "apps/campaign/text_file.hpp"
 #include "apps/explore/explore_mission.hpp"
 #include "sim/odometry/emulated_stream.hpp"
 #include "sim/world/mine_world.hpp"
@@ -20,20 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw CampaignError(path + ": cannot read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw CampaignError(path.string() + ": cannot write");
-}
 
 // Numbers as the generated missions show them: the drawn values are already rounded.
 std::string num(double v) {
@@ -451,7 +436,7 @@ void writePlan(const CampaignPlan& plan) {
   const fs::path out(plan.out_dir);
   fs::create_directories(out / "runs");
   std::vector<std::string> base_texts;
-  for (const MissionInfo& m : plan.missions) base_texts.push_back(readText(m.file));
+  for (const MissionInfo& m : plan.missions) base_texts.push_back(readTextFile(m.file));
   std::string commands;
   for (const PlannedRun& r : plan.runs) {
     const std::string text = runMissionYaml(base_texts.at(r.mission), plan, r);
@@ -462,16 +447,17 @@ void writePlan(const CampaignPlan& plan) {
     }
     const fs::path dir(r.run_dir);
     std::error_code ec;
-    const bool same = fs::is_regular_file(r.mission_file, ec) && readText(r.mission_file) == text;
+    const bool same =
+        fs::is_regular_file(r.mission_file, ec) && readTextFile(r.mission_file) == text;
     if (!same) {
       fs::remove_all(dir);
       fs::create_directories(dir);
-      writeText(r.mission_file, text);
+      writeTextFile(r.mission_file, text);
     }
     commands += commandLine(runArgv(plan, r)) + "\n";
   }
-  writeText(out / "plan.json", planJson(plan));
-  writeText(out / "commands.txt", commands);
+  writeTextFile(out / "plan.json", planJson(plan));
+  writeTextFile(out / "commands.txt", commands);
 }
 
 }  // namespace hero::campaign

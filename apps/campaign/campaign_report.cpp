@@ -4,9 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "apps/campaign/text_file.hpp"
 
 namespace hero::campaign {
 namespace {
@@ -371,9 +372,7 @@ void writeWallTime(const std::string& dir, const WallTime& wall) {
                   {"jobs", wall.jobs},
                   {"runs_made", wall.runs_made},
                   {"interrupted", wall.interrupted}};
-  std::ofstream out(fs::path(dir) / "wall_time.json");
-  out << j.dump(2) << "\n";
-  if (!out) throw CampaignError(dir + "/wall_time.json: cannot write");
+  writeTextFile(fs::path(dir) / "wall_time.json", j.dump(2) + "\n");
 }
 
 std::size_t writeCampaignReport(const std::string& dir) {
@@ -399,21 +398,17 @@ std::size_t writeCampaignReport(const std::string& dir) {
     ++finished;
   }
   std::optional<WallTime> wall;
-  std::ifstream w(d / "wall_time.json");
-  if (w) {
+  if (fs::is_regular_file(d / "wall_time.json")) {
     try {
-      const json j = json::parse(w);
+      const json j = json::parse(readTextFile(d / "wall_time.json"));
       wall = WallTime{j.at("wall_s").get<double>(), j.at("jobs").get<int>(),
                       j.at("runs_made").get<int>(), j.at("interrupted").get<bool>()};
     } catch (const json::exception&) {
       wall.reset();
     }
   }
-  std::ofstream json_out(d / "campaign.json");
-  json_out << campaignJson(plan, outcomes);
-  std::ofstream md_out(d / "campaign.md");
-  md_out << campaignMarkdown(plan, outcomes, wall);
-  if (!json_out || !md_out) throw CampaignError(dir + ": cannot write campaign.json / campaign.md");
+  writeTextFile(d / "campaign.json", campaignJson(plan, outcomes));
+  writeTextFile(d / "campaign.md", campaignMarkdown(plan, outcomes, wall));
   return finished;
 }
 

@@ -4,10 +4,9 @@
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
+#include "apps/campaign/text_file.hpp"
 #include "estimation/yaml_map_reader.hpp"
 #include "sim/environment/conditions.hpp"
 
@@ -228,11 +227,7 @@ CampaignSpec parseCampaign(const std::string& yaml_text, const std::string& file
 }
 
 CampaignSpec loadCampaign(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw CampaignError(path + ": cannot read the campaign file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseCampaign(text.str(), path);
+  return parseCampaign(readTextFile(path), path);
 }
 
 }  // namespace hero::campaign

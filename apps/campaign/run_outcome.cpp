@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "apps/campaign/text_file.hpp"
 #include "estimation/lcm_edge/edge_channels.hpp"
 
 namespace hero::campaign {
@@ -29,13 +29,6 @@ constexpr double kTouchdownSlackS = 0.5;
 constexpr double kBreakLeadS = 0.5;
 // A stream failure this long after a fault ends still counts as its detection.
 constexpr double kDetectionSlackS = 5.0;
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::vector<std::string> split(const std::string& line, std::size_t max_fields) {
   std::vector<std::string> out;
@@ -224,9 +217,9 @@ std::optional<RunFiles> readRunFolder(const std::string& run_dir) {
     if (!fs::is_regular_file(dir / f, ec)) return std::nullopt;
   }
   RunFiles files;
-  files.summary_json = readText(dir / "summary.json");
-  files.state_csv = readText(dir / "state.csv");
-  files.events_csv = readText(dir / "events.csv");
+  files.summary_json = readTextFile(dir / "summary.json");
+  files.state_csv = readTextFile(dir / "state.csv");
+  files.events_csv = readTextFile(dir / "events.csv");
   files.frame_break_s = frameBreakTimes((dir / "run.lcmlog").string());
   return files;
 }
