@@ -168,6 +168,33 @@ DrawnFault faultFromJson(const json& j) {
   return f;
 }
 
+// The thresholds of sim::EmulatedFailure the report uses.
+json failureJson(const sim::EmulatedFailure& f) {
+  return {{"dust_clear", f.dust_clear},
+          {"dust_opaque", f.dust_opaque},
+          {"light_min", f.light_min},
+          {"light_full", f.light_full},
+          {"texture_min", f.texture_min},
+          {"texture_full", f.texture_full},
+          {"degraded_quality", f.degraded_quality},
+          {"lost_quality", f.lost_quality},
+          {"max_sensor_gap_s", f.max_sensor_gap_s}};
+}
+
+sim::EmulatedFailure failureFromJson(const json& j) {
+  sim::EmulatedFailure f;
+  f.dust_clear = j.at("dust_clear").get<double>();
+  f.dust_opaque = j.at("dust_opaque").get<double>();
+  f.light_min = j.at("light_min").get<double>();
+  f.light_full = j.at("light_full").get<double>();
+  f.texture_min = j.at("texture_min").get<double>();
+  f.texture_full = j.at("texture_full").get<double>();
+  f.degraded_quality = j.at("degraded_quality").get<double>();
+  f.lost_quality = j.at("lost_quality").get<double>();
+  f.max_sensor_gap_s = j.at("max_sensor_gap_s").get<double>();
+  return f;
+}
+
 bool plainShellWord(const std::string& s) {
   if (s.empty()) return false;
   return std::all_of(s.begin(), s.end(), [](char c) {
@@ -197,8 +224,7 @@ MissionInfo describeMission(const std::string& mission_file) {
       world.floorHeightAt(m.sim.start_x_m, m.sim.start_y_m) + m.sim.vehicle.ground_clearance_m};
   info.start_yaw_rad = m.sim.start_yaw_rad;
   for (const sim::EmulatedStreamSpec& s : m.sim.emulated_streams) {
-    info.streams.push_back({s.name, sim::emulatedKindName(s.kind), s.failure.dust_clear,
-                            s.failure.light_full, s.failure.texture_full});
+    info.streams.push_back({s.name, sim::emulatedKindName(s.kind), s.failure});
   }
   for (const sim::SegmentSpec& s : world.description().segments) {
     info.drifts.push_back({s.name, s.points_m});
@@ -329,11 +355,7 @@ std::string planJson(const CampaignPlan& plan) {
   for (const MissionInfo& m : plan.missions) {
     json streams = json::array();
     for (const StreamInfo& s : m.streams) {
-      streams.push_back({{"name", s.name},
-                         {"kind", s.kind},
-                         {"dust_clear", s.dust_clear},
-                         {"light_full", s.light_full},
-                         {"texture_full", s.texture_full}});
+      streams.push_back({{"name", s.name}, {"kind", s.kind}, {"failure", failureJson(s.failure)}});
     }
     missions.push_back({{"name", m.name},
                         {"file", m.file},
@@ -394,9 +416,7 @@ CampaignPlan parsePlanJson(const std::string& text, const std::string& file) {
       info.start_yaw_rad = m.at("start_yaw_rad").get<double>();
       for (const json& st : m.at("streams")) {
         info.streams.push_back({st.at("name").get<std::string>(), st.at("kind").get<std::string>(),
-                                st.at("dust_clear").get<double>(),
-                                st.at("light_full").get<double>(),
-                                st.at("texture_full").get<double>()});
+                                failureFromJson(st.at("failure"))});
       }
       p.missions.push_back(std::move(info));
     }

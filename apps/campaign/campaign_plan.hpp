@@ -12,6 +12,7 @@
 
 #include "apps/campaign/campaign_spec.hpp"
 #include "apps/campaign/fault_draw.hpp"
+#include "sim/odometry/emulated_stream.hpp"
 
 namespace hero::campaign {
 
@@ -19,9 +20,10 @@ namespace hero::campaign {
 struct StreamInfo {
   std::string name;
   std::string kind;  // vio, lio, flow
-  // The emulated stream's failure thresholds (sim::EmulatedFailure): it is hurt by dust above
-  // dust_clear, by light below light_full and texture below texture_full (0: not at all).
-  double dust_clear = 0.0, light_full = 0.0, texture_full = 0.0;
+  // How the emulated stream degrades and fails (docs/sim_odometry.md): the report derives from it
+  // which faults a stream is expected to lose tracking in. Only the thresholds plan.json keeps
+  // are read back (dust, light, texture, the qualities, max_sensor_gap_s).
+  sim::EmulatedFailure failure;
 };
 
 // One base mission, as far as the campaign cares.

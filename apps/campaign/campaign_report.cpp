@@ -94,7 +94,7 @@ std::vector<StackFigures> figures(const CampaignPlan& plan, const Outcomes& outc
       ++s.faults_applied;
       if (!d.onset_s) continue;
       ++s.faults_met;
-      if (d.affected.empty()) continue;
+      if (d.up_at_onset.empty()) continue;
       ++s.detections_expected;
       if (!d.detected_s) continue;
       ++s.detected;
@@ -129,6 +129,8 @@ json outcomeJson(const RunOutcome& o) {
     detections.push_back(
         {{"fault", d.fault},
          {"affected_streams", d.affected},
+         {"up_at_onset", d.up_at_onset},
+         {"down_at_onset", d.down_at_onset},
          {"onset_s", opt(d.onset_s)},
          {"detected_s", opt(d.detected_s)},
          {"detected_by", d.detected_by.empty() ? json(nullptr) : json(d.detected_by)},

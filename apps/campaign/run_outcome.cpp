@@ -188,24 +188,45 @@ const StreamInfo* streamInfo(const MissionInfo& m, const std::string& name) {
   return nullptr;
 }
 
-// Whether a fault can hurt a stream of this kind and these thresholds (docs/sim_odometry.md).
-bool hurts(const DrawnFault& f, const StreamInfo& s) {
+double ramp(double v, double zero_at, double one_at) {
+  return std::clamp((v - zero_at) / (one_at - zero_at), 0.0, 1.0);
+}
+
+// Whether the fault, at its full strength, makes the stream lose tracking (docs/sim_odometry.md,
+// "Models"): its quality factor below lost_quality, or one of its sensors gone for longer than
+// max_sensor_gap_s. A fault that only degrades the stream (more drift) is not expected to fail it.
+bool expectedToFail(const DrawnFault& f, const StreamInfo& s) {
+  const sim::EmulatedFailure& x = s.failure;
   const bool inertial = s.kind == "vio" || s.kind == "lio";
+  const bool gone_long = f.duration_s > x.max_sensor_gap_s;
   switch (f.kind) {
     case FaultKind::DustCloud:
-      return f.peak_density > s.dust_clear;
+      return ramp(f.peak_density, x.dust_opaque, x.dust_clear) < x.lost_quality;
     case FaultKind::Darkness:
-      return s.light_full > 0.0 && f.scale < s.light_full;
+      return x.light_full > 0.0 && ramp(f.scale, x.light_min, x.light_full) < x.lost_quality;
     case FaultKind::Featureless:
-      return s.texture_full > 0.0 && f.scale < s.texture_full;
+      return x.texture_full > 0.0 && ramp(f.scale, x.texture_min, x.texture_full) < x.lost_quality;
     case FaultKind::SensorDropout:
-      return (f.sensor == crashSensor(s.kind) || (f.sensor == "imu" && inertial)) && f.scale < 1.0;
+      return (f.sensor == crashSensor(s.kind) || (f.sensor == "imu" && inertial)) &&
+             f.scale <= 0.0 && gone_long;
     case FaultKind::StreamCrash:
-      return f.stream == s.name;
+      return f.stream == s.name && gone_long;
     case FaultKind::ImuOutage:
-      return inertial;
+      return inertial && gone_long;
   }
   return false;
+}
+
+// Whether the stream was tracking at t: its last transition up to t went to Healthy or Probation
+// (none yet: still initialising).
+bool upAt(const std::vector<EventRow>& events, const std::string& stream, double t) {
+  bool up = false;
+  for (const EventRow& e : events) {
+    if (e.t_s > t) break;
+    if (e.kind == "transition" && e.subject == stream)
+      up = e.to == "Healthy" || e.to == "Probation";
+  }
+  return up;
 }
 
 }  // namespace
@@ -313,7 +334,8 @@ RunOutcome evaluateRun(const RunFiles& files, const CampaignPlan& plan, const Pl
   o.frame_breaks = static_cast<int>(files.frame_break_s.size());
   o.max_good_position_error_m = maxGoodErrorPerFrame(rows, files.frame_break_s);
 
-  for (const EventRow& e : parseEvents(files.events_csv, label)) {
+  const std::vector<EventRow> events = parseEvents(files.events_csv, label);
+  for (const EventRow& e : events) {
     if (e.kind == "transition" && e.to == "Failed")
       o.stream_failures.emplace_back(e.t_s, e.subject);
   }
@@ -329,7 +351,7 @@ RunOutcome evaluateRun(const RunFiles& files, const CampaignPlan& plan, const Pl
     d.fault = f.name;
     for (const std::string& s : stack.streams) {
       const StreamInfo* info = streamInfo(m, s);
-      if (info != nullptr && hurts(f, *info)) d.affected.push_back(s);
+      if (info != nullptr && expectedToFail(f, *info)) d.affected.push_back(s);
     }
     const double end_s = faultEndS(f);
     if (f.mine_wide) {
@@ -344,9 +366,14 @@ RunOutcome evaluateRun(const RunFiles& files, const CampaignPlan& plan, const Pl
       }
     }
     if (d.onset_s) {
+      for (const std::string& s : d.affected) {
+        (upAt(events, s, *d.onset_s) ? d.up_at_onset : d.down_at_onset).push_back(s);
+      }
       for (const auto& [t, s] : o.stream_failures) {
         if (t < *d.onset_s || t > end_s + kDetectionSlackS) continue;
-        if (std::find(d.affected.begin(), d.affected.end(), s) == d.affected.end()) continue;
+        if (std::find(d.up_at_onset.begin(), d.up_at_onset.end(), s) == d.up_at_onset.end()) {
+          continue;
+        }
         d.detected_s = t;
         d.detected_by = s;
         break;

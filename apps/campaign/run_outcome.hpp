@@ -21,10 +21,14 @@ struct FailsafeLanding {
 
 // How a run's resiliency logic met one applied fault.
 struct FaultDetection {
-  std::string fault;                  // DrawnFault::name
-  std::vector<std::string> affected;  // streams of the stack the fault can hurt
-  std::optional<double> onset_s;      // the vehicle met the fault (null: never did)
-  std::optional<double> detected_s;   // the first failure of an affected stream after the onset
+  std::string fault;  // DrawnFault::name
+  // The stack's streams the fault is expected to make lose tracking (at its full strength), and
+  // of those, which were tracking at the onset and which were down already (not detectable).
+  std::vector<std::string> affected;
+  std::vector<std::string> up_at_onset, down_at_onset;
+  std::optional<double> onset_s;  // the vehicle met the fault (null: never did)
+  // The first failure of a stream of up_at_onset from the onset to 5 s after the fault's end.
+  std::optional<double> detected_s;
   std::string detected_by;
 };
 

@@ -82,9 +82,11 @@ MissionInfo handMadeMission() {
   m.world = kSource + "/missions/worlds/mine_entrance.yaml";
   m.tree = kSource + "/trees/mine_exploration.xml";
   m.start_world = {60.0, 2.5, -1.42};
-  m.streams = {{"vio", "vio", 0.0, 0.4, 0.5},
-               {"lio", "lio", 0.5, 0.0, 0.0},
-               {"flow", "flow", 0.0, 0.3, 0.4}};
+  for (const auto& [name, kind] : {std::pair{"vio", sim::EmulatedKind::Vio},
+                                   {"lio", sim::EmulatedKind::Lio},
+                                   {"flow", sim::EmulatedKind::Flow}}) {
+    m.streams.push_back({name, sim::emulatedKindName(kind), sim::defaultSpec(kind, name).failure});
+  }
   m.drifts = {{"adit", {{0, 0, 0}, {120, 0, -3}}}, {"north", {{120, 0, -3}, {120, 50, -3}}}};
   return m;
 }
@@ -441,8 +443,15 @@ TEST(CampaignReport, OutcomesOfAHandMadeRun) {
   dust.start_s = 10.0;
   dust.duration_s = 10.0;
   dust.peak_density = 0.9;
-  run.faults = {dust, dark};
-  run.applied = {true, true};
+  // A mild featureless stretch everywhere: more drift, no loss of tracking expected.
+  DrawnFault plain;
+  plain.kind = FaultKind::Featureless;
+  plain.name = "campaign_featureless_3";
+  plain.start_s = 5.0;
+  plain.duration_s = 30.0;
+  plain.scale = 0.3;
+  run.faults = {dust, dark, plain};
+  run.applied = {true, true, true};
   const RunOutcome o = evaluateRun(brokenFrameRun(), plan, run, "hand-made");
   EXPECT_EQ(o.tree_status, "SUCCESS");
   EXPECT_TRUE(o.mission_complete);
@@ -459,9 +468,15 @@ TEST(CampaignReport, OutcomesOfAHandMadeRun) {
   EXPECT_NEAR(o.max_good_position_error_m, 0.1, 2e-3);
   EXPECT_DOUBLE_EQ(o.summary_max_position_error_m, 5.1);
   ASSERT_EQ(o.stream_failures.size(), 1u);
-  ASSERT_EQ(o.detections.size(), 2u);
+  ASSERT_EQ(o.detections.size(), 3u);
+  EXPECT_TRUE(o.detections[2].affected.empty());
+  EXPECT_FALSE(o.detections[2].detected_s) << "the VIO failure at 16.2 s is not this one's";
   EXPECT_FALSE(o.detections[0].onset_s) << "never inside the dust cloud";
+  // Darkness at 5 % of the light: the visual streams lose tracking, the LIO does not care. The
+  // flow had not come up yet (no transition), so only the VIO can detect it.
   EXPECT_EQ(o.detections[1].affected, (std::vector<std::string>{"vio", "flow"}));
+  EXPECT_EQ(o.detections[1].up_at_onset, (std::vector<std::string>{"vio"}));
+  EXPECT_EQ(o.detections[1].down_at_onset, (std::vector<std::string>{"flow"}));
   EXPECT_DOUBLE_EQ(*o.detections[1].onset_s, 15.0);
   EXPECT_DOUBLE_EQ(*o.detections[1].detected_s, 16.2);
   EXPECT_EQ(o.detections[1].detected_by, "vio");
