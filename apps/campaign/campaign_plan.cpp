@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -245,6 +246,12 @@ CampaignPlan expandCampaign(const CampaignSpec& spec, const std::vector<MissionI
     const std::string at = spec.source + ": missions[" + std::to_string(mi) + "]";
     if (!names.insert(m.name).second) {
       throw CampaignError(at + ": a second mission named '" + m.name + "'");
+    }
+    if (!std::all_of(m.name.begin(), m.name.end(), [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+        })) {
+      throw CampaignError(at + ": the mission's name '" + m.name +
+                          "' names run folders: use letters, digits, '_' and '-' only");
     }
     for (const Stack& st : spec.stacks) {
       for (const std::string& s : st.streams) {

@@ -231,12 +231,18 @@ bool upAt(const std::vector<EventRow>& events, const std::string& stream, double
 
 }  // namespace
 
-std::optional<RunFiles> readRunFolder(const std::string& run_dir) {
+bool runFinished(const std::string& run_dir) {
   const fs::path dir(run_dir);
   std::error_code ec;
   for (const char* f : {"map.bt", "summary.json", "state.csv", "events.csv", "run.lcmlog"}) {
-    if (!fs::is_regular_file(dir / f, ec)) return std::nullopt;
+    if (!fs::is_regular_file(dir / f, ec)) return false;
   }
+  return true;
+}
+
+std::optional<RunFiles> readRunFolder(const std::string& run_dir) {
+  if (!runFinished(run_dir)) return std::nullopt;
+  const fs::path dir(run_dir);
   RunFiles files;
   files.summary_json = readTextFile(dir / "summary.json");
   files.state_csv = readTextFile(dir / "state.csv");

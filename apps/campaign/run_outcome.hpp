@@ -64,7 +64,9 @@ struct RunFiles {
 };
 
 // A run folder is finished when map.bt is there: `hero explore` writes it last, after
-// summary.json, state.csv, events.csv and run.lcmlog. nullopt when it is not finished.
+// summary.json, state.csv, events.csv and run.lcmlog.
+bool runFinished(const std::string& run_dir);
+// The files of a finished run folder; nullopt when it is not finished.
 std::optional<RunFiles> readRunFolder(const std::string& run_dir);
 // The times (s) at which HERO_STATE's frame_breaks counter went up in an LCM log.
 std::vector<double> frameBreakTimes(const std::string& lcm_log);

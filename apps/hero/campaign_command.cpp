@@ -114,7 +114,7 @@ struct Progress {
 };
 
 void printProgress(const Progress& p, std::size_t running, int jobs, double elapsed_s) {
-  const std::size_t left = p.total - p.done;
+  const std::size_t left = p.total - p.done - p.failed;
   double eta = NAN;
   if (p.made > 0) {
     const double per_run = p.made_wall_s / static_cast<double>(p.made);
@@ -135,7 +135,7 @@ int runCampaign(const std::string& campaign_file, const std::string& out, int jo
   p.total = plan.runs.size();
   std::deque<std::size_t> queue;
   for (std::size_t i = 0; i < plan.runs.size(); ++i) {
-    if (campaign::readRunFolder(plan.runs[i].run_dir)) {
+    if (campaign::runFinished(plan.runs[i].run_dir)) {
       ++p.done;
       ++p.reused;
       p.crashed += crashedIn(plan.runs[i].run_dir) ? 1 : 0;
@@ -181,7 +181,7 @@ int runCampaign(const std::string& campaign_file, const std::string& out, int jo
           std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second.started)
               .count();
       children.erase(it);
-      if (campaign::readRunFolder(run.run_dir)) {
+      if (campaign::runFinished(run.run_dir)) {
         ++p.done;
         ++p.made;
         p.made_wall_s += wall_s;

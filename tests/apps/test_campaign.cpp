@@ -110,7 +110,13 @@ TEST(CampaignFile, TheShippedCampaignLoads) {
   EXPECT_EQ(c.faults[1].where.type, Where::Type::MineWide);
   EXPECT_EQ(c.faults[5].kind, FaultKind::ImuOutage);
   ASSERT_EQ(c.missions.size(), 1u);
-  EXPECT_TRUE(fs::is_regular_file(c.missions[0]));
+  // Its base mission flies all three streams, without faults of its own.
+  const explore::ExploreMission m = explore::loadExploreMission(c.missions[0]);
+  EXPECT_EQ(m.sim.name, "mine_entrance_campaign");
+  ASSERT_EQ(m.sim.emulated_streams.size(), 3u);
+  EXPECT_EQ(m.sim.emulated_streams[1].kind, sim::EmulatedKind::Lio);
+  EXPECT_TRUE(m.sim.environment.dust_clouds.empty());
+  EXPECT_TRUE(m.sim.environment.sensor_faults.empty());
 }
 
 TEST(CampaignFile, MistakesNameFileLineAndKey) {
@@ -155,6 +161,15 @@ TEST(CampaignPlan, StacksMustKeepStreamsTheMissionHas) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("test.yaml:15: faults: stream_crash names "
                                                  "stream 'slam'"));
   }
+}
+
+TEST(CampaignPlan, MissionNamesMustBeUniqueAndFitForFolderNames) {
+  const CampaignSpec spec = parseCampaign(kCampaign, kFile);
+  MissionInfo odd = handMadeMission();
+  odd.name = "mine entrance";
+  EXPECT_THROW(expandCampaign(spec, {odd}, "/tmp/x", "hero"), CampaignError);
+  EXPECT_THROW(expandCampaign(spec, {handMadeMission(), handMadeMission()}, "/tmp/x", "hero"),
+               CampaignError);
 }
 
 TEST(CampaignPlan, ExpandsMissionSeedStackWithTheSameFaultsForEveryStackOfASeed) {
