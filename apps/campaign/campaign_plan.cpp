@@ -91,6 +91,12 @@ std::pair<std::string, YAML::Node> environmentEntry(const DrawnFault& f, const M
       e["start_s"] = scalar(f.start_s);
       e["duration_s"] = scalar(f.duration_s);
       e["rate_factor"] = scalar(f.kind == FaultKind::SensorDropout ? f.scale : 0.0);
+      if (!f.imus.empty()) {
+        YAML::Node imus(YAML::NodeType::Sequence);
+        for (const std::string& name : f.imus) imus.push_back(name);
+        imus.SetStyle(YAML::EmitterStyle::Flow);
+        e["imu"] = imus;
+      }
       break;
   }
   e.SetStyle(YAML::EmitterStyle::Flow);
@@ -139,6 +145,7 @@ json faultJson(const DrawnFault& f, bool applied) {
       break;
     case FaultKind::ImuOutage:
       j["sensor"] = f.sensor;
+      if (!f.imus.empty()) j["imus"] = f.imus;
       break;
   }
   return j;
@@ -166,6 +173,7 @@ DrawnFault faultFromJson(const json& j) {
   f.scale = j.value("light_scale", j.value("texture_scale", j.value("rate_factor", 0.0)));
   f.sensor = j.value("sensor", std::string());
   f.stream = j.value("stream", std::string());
+  f.imus = j.value("imus", std::vector<std::string>());
   return f;
 }
 
@@ -225,7 +233,7 @@ MissionInfo describeMission(const std::string& mission_file) {
       world.floorHeightAt(m.sim.start_x_m, m.sim.start_y_m) + m.sim.vehicle.ground_clearance_m};
   info.start_yaw_rad = m.sim.start_yaw_rad;
   for (const sim::EmulatedStreamSpec& s : m.sim.emulated_streams) {
-    info.streams.push_back({s.name, sim::emulatedKindName(s.kind), s.failure});
+    info.streams.push_back({s.name, sim::emulatedKindName(s.kind), s.failure, s.imu});
   }
   for (const sim::SegmentSpec& s : world.description().segments) {
     info.drifts.push_back({s.name, s.points_m});
@@ -362,7 +370,10 @@ std::string planJson(const CampaignPlan& plan) {
   for (const MissionInfo& m : plan.missions) {
     json streams = json::array();
     for (const StreamInfo& s : m.streams) {
-      streams.push_back({{"name", s.name}, {"kind", s.kind}, {"failure", failureJson(s.failure)}});
+      streams.push_back({{"name", s.name},
+                         {"kind", s.kind},
+                         {"imu", s.imu},
+                         {"failure", failureJson(s.failure)}});
     }
     missions.push_back({{"name", m.name},
                         {"file", m.file},
@@ -423,7 +434,7 @@ CampaignPlan parsePlanJson(const std::string& text, const std::string& file) {
       info.start_yaw_rad = m.at("start_yaw_rad").get<double>();
       for (const json& st : m.at("streams")) {
         info.streams.push_back({st.at("name").get<std::string>(), st.at("kind").get<std::string>(),
-                                failureFromJson(st.at("failure"))});
+                                failureFromJson(st.at("failure")), st.value("imu", std::string())});
       }
       p.missions.push_back(std::move(info));
     }

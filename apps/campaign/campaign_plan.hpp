@@ -24,6 +24,8 @@ struct StreamInfo {
   // which faults a stream is expected to lose tracking in. Only the thresholds plan.json keeps
   // are read back (dust, light, texture, the qualities, max_sensor_gap_s).
   sim::EmulatedFailure failure;
+  std::string
+      imu;  // vio, lio: the IMU it integrates (an IMU outage hits it when it stops that one)
 };
 
 // One base mission, as far as the campaign cares.

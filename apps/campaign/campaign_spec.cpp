@@ -138,6 +138,7 @@ FaultDistribution readFault(Reader& r) {
       f.streams = names(r, "streams", true);
       break;
     case FaultKind::ImuOutage:
+      if (r.get("imus")) f.imus = names(r, "imus", true);
       break;
   }
   return f;

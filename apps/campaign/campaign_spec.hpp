@@ -65,6 +65,7 @@ struct FaultDistribution {
   Range rate_factor{0.0, 0.0};                                         // sensor dropouts
   std::vector<std::string> sensors;  // sensor dropouts: one drawn uniformly
   std::vector<std::string> streams;  // stream crashes: one drawn uniformly
+  std::vector<std::string> imus;     // IMU outages: the IMUs stopped together (empty: every IMU)
 };
 
 // A stack: the streams of the base mission it keeps (supervised and emulated alike).

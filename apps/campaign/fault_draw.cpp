@@ -140,6 +140,7 @@ std::vector<DrawnFault> drawFaults(const CampaignSpec& campaign,
         break;
       case FaultKind::ImuOutage:
         f.sensor = "imu";
+        f.imus = d.imus;
         break;
     }
     out.push_back(std::move(f));
@@ -177,6 +178,7 @@ std::string describeFault(const DrawnFault& f) {
       what = " " + f.stream;
       break;
     case FaultKind::ImuOutage:
+      for (std::size_t i = 0; i < f.imus.size(); ++i) what += (i == 0 ? " " : "+") + f.imus[i];
       break;
   }
   std::string where;

@@ -35,6 +35,7 @@ struct DrawnFault {
   double scale = 0.0;  // darkness: light_scale; featureless: texture_scale; dropout: rate
   std::string sensor;  // sensor dropouts: the sensor; IMU outages: imu
   std::string stream;  // stream crashes: the stream
+  std::vector<std::string> imus;  // IMU outages: the IMUs stopped (empty: every IMU)
 };
 
 // The faults of `run_seed`: for each distribution, in order, one fault with its probability.

@@ -212,7 +212,8 @@ bool expectedToFail(const DrawnFault& f, const StreamInfo& s) {
     case FaultKind::StreamCrash:
       return f.stream == s.name && gone_long;
     case FaultKind::ImuOutage:
-      return inertial && gone_long;
+      return inertial && gone_long &&
+             (f.imus.empty() || std::find(f.imus.begin(), f.imus.end(), s.imu) != f.imus.end());
   }
   return false;
 }

@@ -292,11 +292,12 @@ FlyMission parseSimMission(const std::string& yaml_text, const std::string& file
   }
   const YAML::Node env = croot["environment"];
   for (std::size_t i = 0; i < m.environment.sensor_faults.size(); ++i) {
-    const std::string& name = m.environment.sensor_faults[i].imu;
-    if (name.empty() || imuNamed(name)) continue;
-    const YAML::Node faults = env ? env["sensor_faults"] : YAML::Node();
-    failImu(faults && faults.IsSequence() && i < faults.size() ? faults[i]["imu"] : croot,
-            "environment.sensor_faults[" + std::to_string(i) + "].imu", name);
+    for (const std::string& name : m.environment.sensor_faults[i].imus) {
+      if (imuNamed(name)) continue;
+      const YAML::Node faults = env ? env["sensor_faults"] : YAML::Node();
+      failImu(faults && faults.IsSequence() && i < faults.size() ? faults[i]["imu"] : croot,
+              "environment.sensor_faults[" + std::to_string(i) + "].imu", name);
+    }
   }
 
   // Every supervised stream is emulated, and every emulated stream supervised.

@@ -46,7 +46,13 @@ faults:
     streams: [vio, lio, flow]
     start_s: [20, 70]
     duration_s: [1, 3]
-  - kind: imu_outage          # the IMU drops out in flight (docs/hero_explore.md, Known limits)
-    probability: 0.05
+  - kind: imu_outage          # one companion IMU dies (the VIO's): HeRO's vote carries on
+    probability: 0.1
+    imus: [hero_a]
     start_s: [20, 60]
-    duration_s: [0.5, 2]
+    duration_s: [5, 200]
+  - kind: imu_outage          # the companion's IMU bus fails: HeRO has no IMU, the autopilot lands
+    probability: 0.05
+    imus: [hero_a, hero_b]
+    start_s: [20, 60]
+    duration_s: [0.5, 20]

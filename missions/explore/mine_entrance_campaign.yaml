@@ -11,9 +11,18 @@ start: {x_m: 60.0, y_m: 2.5, yaw_deg: 0}
 max_duration_s: 400
 exploration: {max_duration_s: 120, home_reserve_s: 20, cruise_speed_m_s: 0.7}
 
+# The vehicle of every stack: two IMUs on the companion computer that HeRO votes over (the VIO
+# integrates hero_a, the LIO hero_b) and the autopilot's own (fcu), on which the autopilot keeps
+# its own attitude estimator and attitude loop (docs/hero_fly.md, IMUs).
+imus:
+  - {name: hero_a, gyro_bias_rad_s: [0.004, -0.003, 0.002], accel_bias_m_s2: [0.08, -0.05, 0.10]}
+  - {name: hero_b, gyro_bias_rad_s: [-0.003, 0.002, -0.004], accel_bias_m_s2: [-0.06, 0.07, -0.08]}
+  - {name: fcu, gyro_bias_rad_s: [0.002, 0.003, -0.002], accel_bias_m_s2: [0.05, 0.04, -0.06]}
+autopilot: {imu: fcu}
+
 resiliency:
   selection: ranked
-  imu: {nominal_rate_hz: 200}
+  imu: {nominal_rate_hz: 200, sources: [hero_a, hero_b]}
   imu_rate_output: true
 stream_defaults:
   rate: {min_fraction: 0.5, window_s: 1.0, gap_periods: 3.0, recover_hold_s: 1.0}
@@ -24,6 +33,6 @@ streams:
   - {name: lio, rank: 1, nominal_rate_hz: 10, provides: [position, attitude, velocity, angular_rate]}
   - {name: flow, rank: 2, nominal_rate_hz: 20, provides: [velocity, height, vertical_velocity]}
 emulated_streams:
-  - {name: vio, kind: vio}
-  - {name: lio, kind: lio}
+  - {name: vio, kind: vio, imu: hero_a}
+  - {name: lio, kind: lio, imu: hero_b}
   - {name: flow, kind: flow, reinit: {auto: true}}

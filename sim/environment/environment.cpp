@@ -142,7 +142,7 @@ void Environment::step(TimeUs now_us, const Eigen::Vector3d& vehicle_p_world,
   for (std::size_t i = 0; i < spec_.sensor_faults.size(); ++i) {
     const SensorFault& f = spec_.sensor_faults[i];
     const bool active = f.window.contains(now_us);
-    if (!f.imu.empty()) {
+    if (!f.imus.empty()) {
       imu_fault_factor_[i] = active ? f.rate_factor : 1.0;
       continue;
     }
@@ -214,7 +214,9 @@ bool Environment::delivers(SensorId id, TimeUs sample_stamp_us) const {
 double Environment::imuRateFactor(std::string_view imu) const {
   double factor = sensorRateFactor(SensorId::Imu);
   for (std::size_t i = 0; i < spec_.sensor_faults.size(); ++i) {
-    if (spec_.sensor_faults[i].imu == imu) factor = std::min(factor, imu_fault_factor_[i]);
+    for (const std::string& name : spec_.sensor_faults[i].imus) {
+      if (name == imu) factor = std::min(factor, imu_fault_factor_[i]);
+    }
   }
   return factor;
 }

@@ -109,8 +109,9 @@ struct SensorFault {
   SensorId sensor = SensorId::Imu;
   TimeWindow window;
   double rate_factor = 0.0;
-  // sensor imu only: the IMU it hits, by name (a vehicle with several); empty: every IMU.
-  std::string imu;
+  // sensor imu only: the IMUs it hits, by name (a vehicle with several; a shared bus or power
+  // rail takes several at once); empty: every IMU.
+  std::vector<std::string> imus;
 };
 
 // The parsed `environment:` key. A default-constructed spec is calm air: nothing happens.

@@ -129,10 +129,19 @@ EnvironmentSpec parseEnvironment(const std::string& mission_yaml_text, const std
     f.sensor = *id;
     f.window = readWindow(s);
     s.number("rate_factor", f.rate_factor, 0.0, 1.0);
-    if (s.node()["imu"]) {
-      if (f.sensor != SensorId::Imu)
-        s.failKey(s.node()["imu"], "imu", "only a fault of sensor imu names an IMU");
-      f.imu = s.text("imu", true);
+    if (const YAML::Node n = s.get("imu")) {
+      if (f.sensor != SensorId::Imu) s.failKey(n, "imu", "only a fault of sensor imu names an IMU");
+      // One name, or a list of the IMUs it takes together.
+      if (n.IsScalar() && !n.Scalar().empty()) {
+        f.imus.push_back(n.Scalar());
+      } else if (n.IsSequence() && n.size() > 0) {
+        for (const auto& e : n) {
+          if (!e.IsScalar() || e.Scalar().empty()) s.failKey(n, "imu", "expected IMU names");
+          f.imus.push_back(e.Scalar());
+        }
+      } else {
+        s.failKey(n, "imu", "expected an IMU name or a list of IMU names");
+      }
     }
     spec.sensor_faults.push_back(f);
   });

@@ -85,7 +85,8 @@ MissionInfo handMadeMission() {
   for (const auto& [name, kind] : {std::pair{"vio", sim::EmulatedKind::Vio},
                                    {"lio", sim::EmulatedKind::Lio},
                                    {"flow", sim::EmulatedKind::Flow}}) {
-    m.streams.push_back({name, sim::emulatedKindName(kind), sim::defaultSpec(kind, name).failure});
+    m.streams.push_back(
+        {name, sim::emulatedKindName(kind), sim::defaultSpec(kind, name).failure, ""});
   }
   m.drifts = {{"adit", {{0, 0, 0}, {120, 0, -3}}}, {"north", {{120, 0, -3}, {120, 50, -3}}}};
   return m;
@@ -103,12 +104,14 @@ TEST(CampaignFile, TheShippedCampaignLoads) {
   ASSERT_EQ(c.stacks.size(), 4u);
   EXPECT_EQ(c.stacks[0].streams, (std::vector<std::string>{"vio", "lio", "flow"}));
   EXPECT_EQ(c.stacks[3].streams, (std::vector<std::string>{"flow"}));
-  ASSERT_EQ(c.faults.size(), 6u);
+  ASSERT_EQ(c.faults.size(), 7u);
   EXPECT_EQ(c.faults[0].kind, FaultKind::DustCloud);
   EXPECT_EQ(c.faults[0].where.type, Where::Type::Drifts);
   EXPECT_DOUBLE_EQ(c.faults[0].peak_density.hi, 0.95);
   EXPECT_EQ(c.faults[1].where.type, Where::Type::MineWide);
   EXPECT_EQ(c.faults[5].kind, FaultKind::ImuOutage);
+  EXPECT_EQ(c.faults[5].imus, (std::vector<std::string>{"hero_a"}));
+  EXPECT_EQ(c.faults[6].imus, (std::vector<std::string>{"hero_a", "hero_b"}));
   ASSERT_EQ(c.missions.size(), 1u);
   // Its base mission flies all three streams, without faults of its own.
   const explore::ExploreMission m = explore::loadExploreMission(c.missions[0]);
@@ -279,6 +282,41 @@ TEST(CampaignPlan, DrawsDependOnlyOnTheCampaignSeedTheRunSeedAndTheDistribution)
   } catch (const CampaignError& e) {
     EXPECT_THAT(std::string(e.what()), HasSubstr("test.yaml:9: faults[0].where.drifts: no drift"));
   }
+}
+
+TEST(CampaignPlan, AnImuOutageStopsTheIMUsItNamesTogetherAndThePlanKeepsWhichEachStreamUses) {
+  const std::string text = std::string(R"(name: imus
+seed: 5
+missions: [../explore/mine_entrance_campaign.yaml]
+seeds: {count: 2, first: 1}
+stacks:
+  - {name: hero, streams: [vio, lio, flow]}
+faults:
+  - {kind: imu_outage, probability: 1.0, imus: [hero_a, hero_b], start_s: 30, duration_s: 4}
+)");
+  const std::string file = kSource + "/missions/campaigns/imus.yaml";
+  const CampaignSpec spec = parseCampaign(text, file);
+  const MissionInfo info = describeMission(spec.missions[0]);
+  ASSERT_EQ(info.streams.size(), 3u);
+  EXPECT_EQ(info.streams[0].imu, "hero_a");
+  EXPECT_EQ(info.streams[1].imu, "hero_b");
+  const CampaignPlan plan = expandCampaign(spec, {info}, "/tmp/unit_imus", "/opt/hero/bin/hero");
+  ASSERT_EQ(plan.runs.size(), 2u);
+  ASSERT_EQ(plan.runs[0].faults.size(), 1u);
+  EXPECT_EQ(plan.runs[0].faults[0].imus, (std::vector<std::string>{"hero_a", "hero_b"}));
+  const explore::ExploreMission m = explore::parseExploreMission(
+      runMissionYaml(fly::readMissionFile(info.file), plan, plan.runs[0]), "/nowhere/mission.yaml");
+  ASSERT_EQ(m.sim.environment.sensor_faults.size(), 1u);
+  EXPECT_EQ(m.sim.environment.sensor_faults[0].imus,
+            (std::vector<std::string>{"hero_a", "hero_b"}));
+  EXPECT_EQ(m.sim.autopilot_imu, "fcu") << "the vehicle keeps its autopilot";
+  // plan.json keeps both.
+  const CampaignPlan back = parsePlanJson(planJson(plan), "plan.json");
+  EXPECT_EQ(back.runs[0].faults[0].imus, plan.runs[0].faults[0].imus);
+  EXPECT_EQ(back.missions[0].streams[1].imu, "hero_b");
+  // imus belongs to imu_outage only.
+  EXPECT_THAT(errorOf(with("streams: [lio]", "streams: [lio]\n    imus: [hero_a]")),
+              HasSubstr("unknown key 'imus'"));
 }
 
 TEST(CampaignPlan, TheGeneratedMissionIsTheBaseWithTheStacksStreamsAndTheDrawnFaults) {

@@ -161,7 +161,10 @@ TEST(FlyMission, ImusHeroVotesOverAndTheAutopilotsOwn) {
                                                "  - {name: b, accel_bias_m_s2: [0, 0.1, 0]}\n"
                                                "  - {name: fcu}\n"
                                                "autopilot: {imu: fcu}\n"
-                                               "resiliency:\n  imu: {sources: [a, b]}\n" +
+                                               "resiliency:\n  imu: {sources: [a, b]}\n"
+                                               "environment:\n  sensor_faults:\n"
+                                               "    - {sensor: imu, imu: [a, b], start_s: 3}\n"
+                                               "    - {sensor: imu, imu: fcu, start_s: 9}\n" +
                                                kLand),
                                        kDir + "/t.yaml");
   ASSERT_EQ(m.imus.size(), 3u);
@@ -173,6 +176,9 @@ TEST(FlyMission, ImusHeroVotesOverAndTheAutopilotsOwn) {
   // The VIO integrates the first IMU HeRO reads unless it names its own.
   ASSERT_EQ(m.emulated_streams.size(), 1u);
   EXPECT_EQ(m.emulated_streams[0].imu, "a");
+  ASSERT_EQ(m.environment.sensor_faults.size(), 2u);
+  EXPECT_EQ(m.environment.sensor_faults[0].imus, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(m.environment.sensor_faults[1].imus, (std::vector<std::string>{"fcu"}));
   // Without the keys: one IMU named imu, the attitude loop on HeRO's attitude.
   const FlyMission plain = parseFlyMission(mission(kLand), kDir + "/t.yaml");
   ASSERT_EQ(plain.imus.size(), 1u);

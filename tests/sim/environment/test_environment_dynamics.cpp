@@ -134,11 +134,11 @@ TEST(EnvironmentLight, DarknessAndFeaturelessRegionsActInTheirWindows) {
 TEST(EnvironmentSensors, DropoutWindowsAndRateFactors) {
   EnvironmentSpec spec;
   spec.seed = 3;
-  spec.sensor_faults.push_back({SensorId::Lidar, {fromSeconds(10), fromSeconds(5)}, 0.0, ""});
+  spec.sensor_faults.push_back({SensorId::Lidar, {fromSeconds(10), fromSeconds(5)}, 0.0, {}});
   spec.sensor_faults.push_back(
-      {SensorId::StereoCamera, {fromSeconds(20), fromSeconds(10)}, 0.5, ""});
+      {SensorId::StereoCamera, {fromSeconds(20), fromSeconds(10)}, 0.5, {}});
   spec.sensor_faults.push_back(
-      {SensorId::StereoCamera, {fromSeconds(25), fromSeconds(2)}, 0.2, ""});
+      {SensorId::StereoCamera, {fromSeconds(25), fromSeconds(2)}, 0.2, {}});
   Environment env(spec);
   env.step(fromSeconds(9.999), kFar, 5.0, 1.0);
   EXPECT_EQ(env.sensorRateFactor(SensorId::Lidar), 1.0);
@@ -176,7 +176,7 @@ TEST(EnvironmentSensors, DropoutWindowsAndRateFactors) {
 
 TEST(EnvironmentSensors, DecimationIsDeterministicPerSeed) {
   EnvironmentSpec spec;
-  spec.sensor_faults.push_back({SensorId::RangeFinder, {}, 0.5, ""});
+  spec.sensor_faults.push_back({SensorId::RangeFinder, {}, 0.5, {}});
   Environment a(spec), b(spec);
   spec.seed = 99;
   Environment c(spec);
@@ -209,9 +209,9 @@ TEST(EnvironmentStep, RejectsTimeGoingBackwardsAndNonFiniteInput) {
 TEST(EnvironmentSensors, AFaultNamingOneImuStopsThatImuOnlyAndAnUnnamedOneStopsEvery) {
   EnvironmentSpec spec;
   spec.seed = 5;
-  SensorFault one{SensorId::Imu, {fromSeconds(10), fromSeconds(5)}, 0.0, "hero_a"};
-  SensorFault half{SensorId::Imu, {fromSeconds(20), fromSeconds(5)}, 0.5, "hero_b"};
-  SensorFault every{SensorId::Imu, {fromSeconds(30), fromSeconds(5)}, 0.0, ""};
+  SensorFault one{SensorId::Imu, {fromSeconds(10), fromSeconds(5)}, 0.0, {"hero_a"}};
+  SensorFault half{SensorId::Imu, {fromSeconds(20), fromSeconds(5)}, 0.5, {"hero_b"}};
+  SensorFault every{SensorId::Imu, {fromSeconds(30), fromSeconds(5)}, 0.0, {}};
   spec.sensor_faults = {one, half, every};
   Environment env(spec);
   env.step(fromSeconds(12), kFar, 5.0, 1.0);
@@ -237,7 +237,7 @@ TEST(EnvironmentSensors, AFaultNamingOneImuStopsThatImuOnlyAndAnUnnamedOneStopsE
   // Index 0 drops exactly the samples the single-IMU call drops.
   EnvironmentSpec flaky;
   flaky.seed = 9;
-  flaky.sensor_faults = {{SensorId::Imu, {0, fromSeconds(10)}, 0.5, ""}};
+  flaky.sensor_faults = {{SensorId::Imu, {0, fromSeconds(10)}, 0.5, {}}};
   Environment e2(flaky);
   e2.step(fromSeconds(1), kFar, 5.0, 1.0);
   for (TimeUs t = fromSeconds(1); t < fromSeconds(2); t += 5'000)

@@ -13,7 +13,7 @@ TEST(EnvironmentNoAlloc, StepAndQueriesDoNotAllocate) {
   spec.dust_clouds.push_back(c);
   spec.darkness.push_back({"d", {}, {}, 0.2});
   spec.featureless.push_back({"f", {}, {}, 0.2});
-  spec.sensor_faults.push_back({SensorId::Lidar, {}, 0.5, ""});
+  spec.sensor_faults.push_back({SensorId::Lidar, {}, 0.5, {}});
   Environment env(spec);
   double sum = 0.0;
   const long before = hero::test::allocationCount();

@@ -325,11 +325,11 @@ TEST(EmulatedStream, DriftStatisticsMatchTheSpec) {
 TEST(EmulatedStream, SensorDropoutsMakeGapsThenLoss) {
   EnvironmentSpec env;
   env.sensor_faults.push_back(
-      {SensorId::StereoCamera, {fromSeconds(5.0), fromSeconds(0.2)}, 0.0, ""});
-  env.sensor_faults.push_back({SensorId::Lidar, {fromSeconds(5.0), fromSeconds(1.0)}, 0.0, ""});
+      {SensorId::StereoCamera, {fromSeconds(5.0), fromSeconds(0.2)}, 0.0, {}});
+  env.sensor_faults.push_back({SensorId::Lidar, {fromSeconds(5.0), fromSeconds(1.0)}, 0.0, {}});
   env.sensor_faults.push_back(
-      {SensorId::RangeFinder, {fromSeconds(10.0), fromSeconds(10.0)}, 0.5, ""});
-  env.sensor_faults.push_back({SensorId::Imu, {fromSeconds(25.0), fromSeconds(1.0)}, 0.0, ""});
+      {SensorId::RangeFinder, {fromSeconds(10.0), fromSeconds(10.0)}, 0.5, {}});
+  env.sensor_faults.push_back({SensorId::Imu, {fromSeconds(25.0), fromSeconds(1.0)}, 0.0, {}});
   Flight f(env, {kVio, kLio, kFlow}, 8, resting());
   f.runUntil(7.0);
   // A 0.2 s camera dropout: a gap in the VIO, no loss. A 1 s LiDAR dropout: the LIO is lost.
