@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -206,6 +207,21 @@ struct ResiliencyLogic::Impl {
     if (tm.lastAnchor() == TransformManager::Anchor::Predicted && tracked_us >= 0 &&
         (untracked_gap || toSeconds(out.stamp_us - tracked_us) > kMaxUntrackedS)) {
       ++state.frame_breaks;
+      char buf[192];
+      if (untracked_gap) {
+        std::snprintf(buf, sizeof buf,
+                      "position frame broke (%u so far): dead reckoning without a velocity source "
+                      "outlasted its limit; the output goes on from the dead-reckoned pose",
+                      state.frame_breaks);
+      } else {
+        std::snprintf(buf, sizeof buf,
+                      "position frame broke (%u so far): nothing tracked the motion for %.1f s; "
+                      "the output goes on from the dead-reckoned pose",
+                      state.frame_breaks, toSeconds(out.stamp_us - tracked_us));
+      }
+      log.add(ResiliencyEvent{out.stamp_us, EventKind::Frame,
+                              cfg.streams[static_cast<std::size_t>(index)].name,
+                              StreamState::Healthy, StreamState::Healthy, buf});
     }
     untracked_gap = false;
     awaiting_output = false;

@@ -23,6 +23,14 @@ faults:
     duration_s: [5, 20]       # at the peak
     settle_s: [3, 8]
     peak_density: [0.5, 0.95]
+  - kind: dust_cloud          # a blast: dense dust everywhere, VIO and LIO blind together
+    probability: 0.15
+    where: {mine_wide: true}
+    start_s: [30, 70]
+    rise_s: [1, 3]
+    duration_s: [5, 15]
+    settle_s: [3, 6]
+    peak_density: [0.96, 0.99]
   - kind: darkness            # the lamps fail mine-wide: VIO and flow blind together
     probability: 0.15
     where: {mine_wide: true}

@@ -35,4 +35,7 @@ streams:
 emulated_streams:
   - {name: vio, kind: vio, imu: hero_a}
   - {name: lio, kind: lio, imu: hero_b}
-  - {name: flow, kind: flow, reinit: {auto: true}}
+  # The flow camera looks at the floor 1.5 m below through its own light: haze that blinds the
+  # forward camera and ends the LiDAR's returns leaves it enough contrast (as in
+  # mine_entrance_dense_dust).
+  - {name: flow, kind: flow, failure: {dust_clear: 0.97, dust_opaque: 1.0}, reinit: {auto: true}}

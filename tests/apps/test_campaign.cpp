@@ -104,14 +104,14 @@ TEST(CampaignFile, TheShippedCampaignLoads) {
   ASSERT_EQ(c.stacks.size(), 4u);
   EXPECT_EQ(c.stacks[0].streams, (std::vector<std::string>{"vio", "lio", "flow"}));
   EXPECT_EQ(c.stacks[3].streams, (std::vector<std::string>{"flow"}));
-  ASSERT_EQ(c.faults.size(), 7u);
+  ASSERT_EQ(c.faults.size(), 8u);
   EXPECT_EQ(c.faults[0].kind, FaultKind::DustCloud);
   EXPECT_EQ(c.faults[0].where.type, Where::Type::Drifts);
   EXPECT_DOUBLE_EQ(c.faults[0].peak_density.hi, 0.95);
   EXPECT_EQ(c.faults[1].where.type, Where::Type::MineWide);
-  EXPECT_EQ(c.faults[5].kind, FaultKind::ImuOutage);
-  EXPECT_EQ(c.faults[5].imus, (std::vector<std::string>{"hero_a"}));
-  EXPECT_EQ(c.faults[6].imus, (std::vector<std::string>{"hero_a", "hero_b"}));
+  EXPECT_EQ(c.faults[6].kind, FaultKind::ImuOutage);
+  EXPECT_EQ(c.faults[6].imus, (std::vector<std::string>{"hero_a"}));
+  EXPECT_EQ(c.faults[7].imus, (std::vector<std::string>{"hero_a", "hero_b"}));
   ASSERT_EQ(c.missions.size(), 1u);
   // Its base mission flies all three streams, without faults of its own.
   const explore::ExploreMission m = explore::loadExploreMission(c.missions[0]);

@@ -265,6 +265,13 @@ TEST(ResiliencyDeadReckoning, AStreamBackAfterATimeWithNothingTrackingTheMotionB
   rig.run(15'000'000);
   ASSERT_TRUE(rig.logic.state().quality.p);
   EXPECT_EQ(rig.logic.state().frame_breaks, 1u);
+  // The break is an event too, naming the stream and why.
+  int named = 0;
+  for (const auto& e : rig.logic.events()) {
+    named += e.kind == EventKind::Frame && e.stream == "vio" &&
+             e.reason.find("position frame broke (1 so far): nothing tracked the motion") == 0;
+  }
+  EXPECT_EQ(named, 1);
 
   Rig bridged(/*with_flow=*/true, /*imu_rate_output=*/true);
   ASSERT_NO_FATAL_FAILURE(bridged.loseVio(Eigen::Vector3d::Zero(), 3'000'000));
