@@ -284,6 +284,19 @@ TEST(CampaignPlan, DrawsDependOnlyOnTheCampaignSeedTheRunSeedAndTheDistribution)
   }
 }
 
+TEST(CampaignFile, TheDeepMineCampaignPlansItsFourHundredRuns) {
+  const CampaignSpec c = loadCampaign(kSource + "/missions/campaigns/deep_mine_compound.yaml");
+  EXPECT_EQ(c.name, "deep_mine_compound");
+  const MissionInfo info = describeMission(c.missions[0]);
+  EXPECT_EQ(info.name, "deep_mine_campaign");
+  // Every regional fault finds its drifts in deep_mine.
+  const CampaignPlan plan = expandCampaign(c, {info}, "/tmp/unit_deep", "/opt/hero/bin/hero");
+  EXPECT_EQ(plan.runs.size(), 400u);
+  std::size_t faults = 0;
+  for (const PlannedRun& r : plan.runs) faults += r.faults.size();
+  EXPECT_GT(faults, 300u);
+}
+
 TEST(CampaignPlan, AnImuOutageStopsTheIMUsItNamesTogetherAndThePlanKeepsWhichEachStreamUses) {
   const std::string text = std::string(R"(name: imus
 seed: 5
