@@ -105,6 +105,9 @@ void validate(const ControllerParams& p) {
   requirePositive(al.spin_down_s, "attitude_land.spin_down_s");
   requirePositive(al.touchdown_abort_dv_m_s, "attitude_land.touchdown_abort_dv_m_s");
   requirePositive(al.max_up_dv_m_s, "attitude_land.max_up_dv_m_s");
+  requirePositive(al.still_speed_m_s, "attitude_land.still_speed_m_s");
+  requirePositive(al.still_deficit, "attitude_land.still_deficit");
+  requirePositive(al.still_s, "attitude_land.still_s");
 
   const OpenLoopLandParams& ol = p.open_loop_land;
   requirePositive(ol.descent_speed_m_s, "open_loop_land.descent_speed_m_s");

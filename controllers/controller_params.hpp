@@ -80,6 +80,13 @@ struct AttitudeLandParams {
   // control's own overshoot. A vertical velocity that was Bad at the start (a failing stream's
   // last value) is not trusted: the descent starts from 0.
   double max_up_dv_m_s = 0.1;
+  // A landing begun on or just above the floor (a take-off cut short) has no impact to feel:
+  // touchdown is also the vehicle not descending — the accelerometer-integrated vertical velocity
+  // within still_speed_m_s of zero — while the reference asks for the full descent speed and the
+  // thrust is more than still_deficit below hover, for still_s.
+  double still_speed_m_s = 0.1;
+  double still_deficit = 0.03;
+  double still_s = 1.0;
 };
 
 // Open-loop landing (nothing trusted): thrust = hover - m * descent_accel until the descent speed

@@ -131,6 +131,7 @@ void FlightController::reset() {
   armed_height_m_ = 0.0;
   height_known_ = false;
   last_vz_m_s_ = 0.0;
+  last_vz_cmd_m_s_ = 0.0;
   blending_ = false;
   blend_from_thrust_n_ = 0.0;
   blend_start_us_ = 0;
@@ -175,10 +176,13 @@ void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now
   blend_start_us_ = now_us;
 
   // A landing starts from the last vertical velocity only while the quality vector still vouches
-  // for it: a stream that is failing may have put a wrong one in its last window.
-  const double vz0 = m.vertical_velocity_good ? last_vz_m_s_ : 0.0;
+  // for it: a stream that is failing may have put a wrong one in its last window. Otherwise from
+  // the vertical velocity the closed loop was commanding, which the vehicle was flying (a take-off
+  // cut short is climbing: taken as 0, the landing would only slow the climb, never stop it).
+  const double vz0 = m.vertical_velocity_good ? last_vz_m_s_ : last_vz_cmd_m_s_;
   land_vz_est_m_s_ = vz0;
   land_vz_ref_m_s_ = vz0;
+  land_still_s_ = 0.0;
   land_up_dv_left_m_s_ = std::max(0.0, -params_.attitude_land.descent_speed_m_s - vz0) +
                          params_.attitude_land.max_up_dv_m_s;
   // Nor does the blend into a landing carry on a climb: it starts from the hover thrust at most.
@@ -557,6 +561,7 @@ ControlOutput FlightController::runCascade(const Measured& m, const ControlSetpo
         params_.vehicle.mass_kg * (params_.vehicle.gravity_m_s2 + velocity_integral_.z());
   }
   last_vz_m_s_ = m.v_world.z();
+  last_vz_cmd_m_s_ = airborne ? v_cmd.z() : 0.0;
 
   double thrust = blendThrust(tv.thrust_n, now_us);
   const double spool = toSeconds(now_us - armed_since_us_) / params_.takeoff.spool_up_s;
@@ -654,7 +659,12 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
   const double g = params_.vehicle.gravity_m_s2;
   const double expected_az = thrust_filtered_n_ * m.R(2, 2) * g / hover_thrust_n_ - g;
   const bool signature = accel_ok && touchdown_.update(p, m.a_world.z(), expected_az, dt_s);
-  if (signature || (contact.valid && contact.on_ground)) {
+  // Or already resting: not descending although the descent is asked for on less than hover.
+  const bool still = accel_ok && land_vz_ref_m_s_ <= -p.descent_speed_m_s &&
+                     std::abs(land_vz_est_m_s_) < p.still_speed_m_s &&
+                     thrust_filtered_n_ < (1.0 - p.still_deficit) * hover_thrust_n_;
+  land_still_s_ = still ? land_still_s_ + dt_s : 0.0;
+  if (signature || land_still_s_ >= p.still_s || (contact.valid && contact.on_ground)) {
     status_.touchdown_detected = true;
     status_.touchdown_us = now_us;
     return startSpinDown(now_us, p.spin_down_s);

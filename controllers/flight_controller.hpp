@@ -94,7 +94,8 @@ class FlightController {
   double height_ref_m_ = 0.0;    // Takeoff's climbing reference
   double armed_height_m_ = 0.0;  // height when armed, for the airborne test
   bool height_known_ = false;
-  double last_vz_m_s_ = 0.0;  // last vertical velocity a closed-loop mode trusted
+  double last_vz_m_s_ = 0.0;      // last vertical velocity a closed-loop mode trusted
+  double last_vz_cmd_m_s_ = 0.0;  // and the vertical velocity it commanded (0 on the floor)
 
   // Mode-switch blend.
   double blend_from_thrust_n_ = 0.0;
@@ -105,6 +106,7 @@ class FlightController {
   double land_vz_est_m_s_ = 0.0;
   double land_vz_ref_m_s_ = 0.0;
   double land_up_dv_left_m_s_ = 0.0;  // upward velocity change the landing may still command
+  double land_still_s_ = 0.0;         // not descending on less than hover thrust for this long
   bool spinning_down_ = false;
   TimeUs spin_down_start_us_ = 0;
   double spin_down_from_n_ = 0.0;

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "controllers/flight_controller.hpp"
 #include "estimation/hero_state.hpp"
@@ -50,6 +51,22 @@ inline estimation::HeroState heroStateOf(const sim::QuadrotorState& s, double fl
   h.height_m = s.p_world.z() - floor_z;
   h.quality = {true, true, true, true, true};
   h.selected = 0;
+  return h;
+}
+
+// A state nothing of which can be trusted, and which says so: not valid, NaN pose, rates and
+// height, absurd velocity and acceleration.
+inline estimation::HeroState garbageStateOf(const sim::QuadrotorState& q) {
+  estimation::HeroState h;
+  h.stamp_us = q.stamp_us;
+  h.valid = false;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  h.p_world.setConstant(nan);
+  h.q_world_body.coeffs().setConstant(nan);
+  h.v_body.setConstant(1e9);
+  h.omega_body.setConstant(nan);
+  h.a_body.setConstant(-1e9);
+  h.height_m = nan;
   return h;
 }
 

@@ -117,19 +117,7 @@ TEST(AutopilotAttitude, OpenLoopLandingFromCruiseOnItLevelsBrakesAndTouchesDownS
 
   // Every IMU HeRO reads is lost: nothing of HeRO's is trusted.
   hero_good = false;
-  b.perceive = [](const sim::QuadrotorState& q) {
-    estimation::HeroState h;
-    h.stamp_us = q.stamp_us;
-    h.valid = false;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    h.p_world.setConstant(nan);
-    h.q_world_body.coeffs().setConstant(nan);
-    h.v_body.setConstant(nan);
-    h.omega_body.setConstant(nan);
-    h.a_body.setConstant(nan);
-    h.height_m = nan;
-    return h;
-  };
+  b.perceive = test::garbageStateOf;
   ControlSetpoint land;
   land.mode = ControlMode::OpenLoopLand;
   const double x0 = b.s.p_world.x();

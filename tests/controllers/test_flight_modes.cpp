@@ -355,6 +355,44 @@ TEST(FlightModes, AttitudeLandingFrom2mTouchesDownSoftlyAndSwitchesOff) {
   EXPECT_TRUE(b.s.landed);
 }
 
+// A take-off cut short within a second or so (the position lost as it climbs): the attitude
+// landing starts just above the floor while climbing. It must brake the climb — started from 0
+// m/s (the untrusted velocity), it only slowed it and climbed to 3.5 m — and then find that it is
+// down and stop the motors, not sit for ever below hover thrust, sliding (in a campaign run it
+// crept 60 s along the floor into the wall).
+TEST(FlightModes, AttitudeLandingBegunOnTheFloorFindsItIsDownAndStops) {
+  for (const double takeoff_s : {0.9, 1.1, 1.4}) {
+    Bench b;
+    b.perceive = [](const sim::QuadrotorState& q) { return imuOnly(q, true); };
+    ControlSetpoint to;
+    to.mode = ControlMode::Takeoff;
+    to.height_m = 1.5;
+    to.takeoff_lateral = TakeoffLateral::Level;
+    b.run(to, takeoff_s);
+    const double height_at_loss = b.s.p_world.z();
+    b.perceive = [](const sim::QuadrotorState& q) { return imuOnly(q, false); };
+    ControlSetpoint land;
+    land.mode = ControlMode::AttitudeLand;
+    double landed_after_s = -1.0, max_height = 0.0;
+    b.run(land, 10.0, [&] {
+      max_height = std::max(max_height, b.s.p_world.z());
+      if (landed_after_s < 0.0 && b.fc.status().landed)
+        landed_after_s = toSeconds(b.s.stamp_us) - takeoff_s;
+    });
+    std::printf(
+        "landing after a %.1f s take-off (at %.3f m, airborne %d): landed %.2f s later, "
+        "highest %.3f m\n",
+        takeoff_s, height_at_loss, b.fc.status().airborne, landed_after_s, max_height);
+    ASSERT_FALSE(b.s.crash.has_value());
+    EXPECT_TRUE(b.fc.status().landed) << takeoff_s;
+    EXPECT_FALSE(b.last.motors_armed) << takeoff_s;
+    EXPECT_GT(landed_after_s, 0.0);
+    EXPECT_LT(landed_after_s, 6.0) << takeoff_s;
+    // The climb it was in is braked (from the commanded climb rate), not carried on to the roof.
+    EXPECT_LT(max_height, height_at_loss + 0.5) << takeoff_s;
+  }
+}
+
 // A vertical-velocity source that is failing reports -0.58 m/s while the vehicle holds its
 // height; then it is found out and the attitude landing takes over on the IMU alone. Started from
 // that -0.58 m/s, the landing "braked" into a 0.5 m/s climb up to the ceiling; it must not climb at
@@ -509,19 +547,7 @@ TEST(FlightModes, OpenLoopLandingFrom2mIgnoresTheStateAndReachesTheFloor) {
   Bench b;
   b.takeOffAndHover(2.0);
   // Nothing is trusted: the state is garbage and says so.
-  b.perceive = [](const sim::QuadrotorState& q) {
-    estimation::HeroState h;
-    h.stamp_us = q.stamp_us;
-    h.valid = false;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    h.p_world.setConstant(nan);
-    h.q_world_body.coeffs().setConstant(nan);
-    h.v_body.setConstant(1e9);
-    h.omega_body.setConstant(nan);
-    h.a_body.setConstant(-1e9);
-    h.height_m = nan;
-    return h;
-  };
+  b.perceive = test::garbageStateOf;
   ControlSetpoint sp;
   sp.mode = ControlMode::OpenLoopLand;
   bool finite = true;
