@@ -31,6 +31,9 @@ struct HeroState {
   Eigen::Vector3d a_body = Eigen::Vector3d::Zero();            // m/s^2, gravity removed
   Eigen::Vector3d alpha_body = Eigen::Vector3d::Zero();        // rad/s^2
   double height_m = std::numeric_limits<double>::quiet_NaN();  // above ground, when known
+  // height_m is a height source's measurement above the floor (a range finder's), not p_world.z
+  // copied in for want of one.
+  bool height_measured = false;
   QualityVector quality;
   int selected = -1;  // index into the configured streams, -1 when none is selected
   // Times the output was re-anchored (a switch, a restart of the selected stream, a return after a
@@ -39,8 +42,8 @@ struct HeroState {
   // Times the position lost its tie to the one before: a stream selected again after more than
   // 1 s in which nothing tracked the motion (no stream selected and no dead reckoning that tracks
   // it: no IMU, the filter restarting after an IMU gap, or dead reckoning without a velocity
-  // source beyond dead_reckoning_decay_s, unless at rest). Positions before and after a break are not
-  // comparable (a map built before it no longer fits); the output stays continuous only by
+  // source beyond dead_reckoning_decay_s, unless at rest). Positions before and after a break are
+  // not comparable (a map built before it no longer fits); the output stays continuous only by
   // assumption.
   std::uint32_t frame_breaks = 0;
   std::vector<StreamStatus> streams;  // one per configured stream, sized once at construction

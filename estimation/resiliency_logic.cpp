@@ -603,6 +603,7 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
   } else if (q.p) {
     m.state.height_m = m.state.p_world.z();
   }
+  m.state.height_measured = height_src >= 0;
   // The IMU group: bias-corrected rates and accelerations; without a trusted pose, the filter's
   // attitude (and its dead-reckoned position, flagged Bad) carry on.
   if (m.imu_ok && m.filter.initialized()) {

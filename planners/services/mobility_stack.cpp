@@ -108,6 +108,8 @@ void validate(const MobilityStackParams& p) {
           "takeoff_climb_rate_m_s", "in (0, 5]", p.takeoff_climb_rate_m_s);
   require(p.max_takeoff_tilt_rad > 0.0 && p.max_takeoff_tilt_rad <= std::numbers::pi / 2.0,
           "max_takeoff_tilt_rad", "in (0, pi/2]", p.max_takeoff_tilt_rad);
+  require(p.takeoff_timeout_margin_s >= 1.0 && p.takeoff_timeout_margin_s <= 600.0,
+          "takeoff_timeout_margin_s", "in [1, 600]", p.takeoff_timeout_margin_s);
 }
 
 MobilityStack::MobilityStack(const MobilityStackParams& params)
@@ -671,6 +673,8 @@ ControlSetpoint MobilityStack::stepLander(Command& c, TimeUs now_us,
         c.begun = true;
         c.takeoff_position = positionGood(state);
         c.goal = state.p_world;
+        c.start_z_m = heightOf(state);
+        c.begun_us = now_us;
         c.hold.yaw_rad = yawOf(state);
         // The body's z axis against the vertical, while still on the floor.
         const double up = (state.q_world_body.normalized() * Eigen::Vector3d::UnitZ()).z();
@@ -687,7 +691,9 @@ ControlSetpoint MobilityStack::stepLander(Command& c, TimeUs now_us,
       if (c.takeoff_position && !positionGood(state)) c.takeoff_position = false;  // stay level
       ControlSetpoint sp;
       sp.mode = ControlMode::Takeoff;
-      sp.height_m = c.value;
+      // h above the floor when a height source measures it; else h above where it began (the
+      // position frame need not have its floor at z = 0: after a frame break, or on another level).
+      sp.height_m = state.height_measured ? c.value : c.start_z_m + c.value;
       sp.climb_rate_m_s = params_.takeoff_climb_rate_m_s;
       if (c.takeoff_position) {
         sp.takeoff_lateral = controllers::TakeoffLateral::Position;
@@ -699,6 +705,13 @@ ControlSetpoint MobilityStack::stepLander(Command& c, TimeUs now_us,
       c.hold = sp;  // Takeoff holds the height once reached
       if (controller.takeoff_complete && controller.mode == ControlMode::Takeoff) {
         finish(c, CommandStatus::Succeeded, "");
+      } else if (toSeconds(now_us - c.begun_us) >
+                 c.value / params_.takeoff_climb_rate_m_s + params_.takeoff_timeout_margin_s) {
+        finish(c, CommandStatus::Failed,
+               "the take-off did not reach its height within " +
+                   std::to_string(c.value / params_.takeoff_climb_rate_m_s +
+                                  params_.takeoff_timeout_margin_s) +
+                   " s");
       }
       return sp;
     }

@@ -78,6 +78,9 @@ struct MobilityStackParams {
   // A take-off from the floor is refused (Failed) when the vehicle lies tilted more than this,
   // (0, pi/2] rad: after a hard landing on its side, spinning up skids it along the floor.
   double max_takeoff_tilt_rad = 0.35;
+  // A take-off that has not reached its height this long after h / takeoff_climb_rate_m_s has
+  // passed fails (the tree then lands), [1, 600] s.
+  double takeoff_timeout_margin_s = 15.0;
 };
 
 // Throws std::invalid_argument naming the field and the expected range (the nested structs by
@@ -174,6 +177,8 @@ class MobilityStack {
     TimeUs bad_since_us = 0;  // wallFollow: since when DeadEnd / NoWalls (0: not now)
     bool bad = false;
     bool takeoff_position = false;  // takeoff holds position (else level)
+    double start_z_m = 0.0;         // takeoff: the height (heightOf) where it began
+    TimeUs begun_us = 0;            // when its first step ran
   };
 
   // The leg the navigator flies: a plan and the reference moving along it.

@@ -67,6 +67,7 @@ class Flight {
                                         Eigen::AngleAxisd(roll, Vector3d::UnitX()));
     s.v_body = s.q_world_body.conjugate() * v_world;
     s.height_m = p.z();  // the tunnel's floor is at z = 0
+    s.height_measured = height_measured;
     s.quality = {position_good, true, true, true, attitude_good};
     s.frame_breaks = frame_breaks;
     return s;
@@ -138,6 +139,7 @@ class Flight {
   Vector3d v_world = Vector3d::Zero();
   TimeUs now_us = 1'000'000;
   bool position_good = true;
+  bool height_measured = true;  // as a range finder would: height_m above the floor
   bool attitude_good = true;
   bool scanning = true;
   std::uint32_t frame_breaks = 0;  // HeroState::frame_breaks the stand-in reports
@@ -487,6 +489,36 @@ TEST(MobilityStack, TakeoffAndLandingsFollowTheControllerStatus) {
 
   EXPECT_THROW(f.stack.lander().takeoff(-1.0), std::invalid_argument);
   EXPECT_THROW(f.stack.lander().takeoff(std::nan("")), std::invalid_argument);
+}
+
+// Without a height source HeRO's height is its position's z, and a frame (after a frame break, or
+// on another level) need not have its floor at z = 0: the take-off climbs h above where it began.
+// A take-off that never reaches its height fails instead of hovering for ever (a campaign run sat
+// 326 s in one).
+TEST(MobilityStack, TakeoffWithoutAHeightSourceClimbsAboveWhereItBeganAndTimesOut) {
+  Flight f(fastParams(), {3.0, 0.5, 2.7});
+  f.scanning = false;
+  f.height_measured = false;
+  f.controller = ControllerStatus{};
+  f.tick();
+  const CommandId up = f.stack.lander().takeoff(1.5);
+  f.controller.motors_armed = true;
+  f.tick();
+  EXPECT_EQ(f.sp.mode, ControlMode::Takeoff);
+  EXPECT_DOUBLE_EQ(f.sp.height_m, 2.7 + 1.5);
+  // Never complete: it fails after 1.5 / climb rate + takeoff_timeout_margin_s.
+  const double limit_s =
+      1.5 / f.stack.params().takeoff_climb_rate_m_s + f.stack.params().takeoff_timeout_margin_s;
+  f.controller.mode = f.controller.active = ControlMode::Takeoff;
+  double failed_at_s = -1.0;
+  const TimeUs t0 = f.now_us;
+  for (int i = 0; i < 20'000 && failed_at_s < 0.0; ++i) {
+    f.tick();
+    if (f.stack.lander().status(up) == CommandStatus::Failed)
+      failed_at_s = toSeconds(f.now_us - t0);
+  }
+  EXPECT_NEAR(failed_at_s, limit_s, 0.1);
+  EXPECT_THAT(f.stack.stats().last_reason, HasSubstr("did not reach its height"));
 }
 
 // HeRO's position lost its tie to the frame the map was built in (HeroState::frame_breaks grew):
