@@ -253,6 +253,14 @@ void MobilityStack::LanderImpl::stop(CommandId id) {
   s_.stopCommand(Service::Lander, id);
 }
 
+const maps::FrontierTracker& MobilityStack::frontiers() const {
+  if (!frontier_dirty_box_.isEmpty()) {
+    tracker_.update(map_, frontier_dirty_box_);
+    frontier_dirty_box_.setEmpty();
+  }
+  return tracker_;
+}
+
 // --- runtime --------------------------------------------------------------------------------
 
 void MobilityStack::onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_sensor,
@@ -260,7 +268,9 @@ void MobilityStack::onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_
                            bool position_good) {
   if (position_good) {
     const maps::ScanInsertStats inserted = map_.insertScan(cloud_sensor, T_world_sensor);
-    tracker_.update(map_, inserted.updated_box_world);
+    if (!inserted.updated_box_world.isEmpty()) {
+      frontier_dirty_box_.extend(inserted.updated_box_world);
+    }
     ++stats_.scans_inserted;
   } else {
     ++stats_.scans_not_mapped;
@@ -291,6 +301,7 @@ void MobilityStack::onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_
 void MobilityStack::startNewMap() {
   map_ = maps::OccupancyMap(params_.map);
   tracker_ = maps::FrontierTracker(params_.frontiers);
+  frontier_dirty_box_.setEmpty();
   exploration_ = ExplorationPlanner(params_.exploration, GlobalPlanner(params_.global));
   exploration_done_ = false;
   home_lost_ = home_lost_ || home_.has_value();
@@ -548,7 +559,7 @@ ControlSetpoint MobilityStack::stepExplore(Command& c, TimeUs now_us,
       finish(c, CommandStatus::Failed, "nothing mapped to explore from");
       return c.hold;
     }
-    const std::vector<maps::FrontierCluster> clusters = tracker_.clusters(map_);
+    const std::vector<maps::FrontierCluster> clusters = frontiers().clusters(map_);
     ExplorationDecision d = exploration_.next(now_us, p, clusters, *w);
     ++stats_.decisions;
     stats_.last_reason = d.reason;

@@ -138,7 +138,8 @@ class MobilityStack {
   std::optional<Eigen::Vector3d> home() const { return home_; }
 
   const maps::OccupancyMap& map() const { return map_; }
-  const maps::FrontierTracker& frontiers() const { return tracker_; }
+  // The frontier set of the current map (examines what scans changed since it was last asked).
+  const maps::FrontierTracker& frontiers() const;
   const MobilityStackParams& params() const { return params_; }
   const MobilityStackStats& stats() const { return stats_; }
   // The path the navigator is following (empty when none).
@@ -263,7 +264,12 @@ class MobilityStack {
 
   MobilityStackParams params_;
   maps::OccupancyMap map_;
-  maps::FrontierTracker tracker_;
+  // The frontier set follows the map lazily: scans only grow frontier_dirty_box_, and the tracker
+  // examines that box when the frontiers are next asked for (an exploration decision), once
+  // instead of once per scan. A voxel's status depends only on the map within the tracker's reach,
+  // so the set is the same as examining after every scan.
+  mutable maps::FrontierTracker tracker_;
+  mutable Eigen::AlignedBox3d frontier_dirty_box_;
   GlobalPlanner planner_;
   ExplorationPlanner exploration_;
   CorridorEstimator corridor_estimator_;
