@@ -51,6 +51,9 @@ struct Stats {
 struct StackFigures {
   int runs = 0, finished = 0, crashed = 0, landed_safely = 0, mission_complete = 0;
   int runs_with_failsafe_landing = 0, resumed_global = 0, recovered_global = 0;
+  // Of the runs with a fail-safe landing, those whose faults were recoverable
+  // (RunOutcome::recoverable) and of those, the ones that recovered Global and finished.
+  int failsafe_recoverable = 0, failsafe_recoverable_recovered = 0;
   int success_far_from_home = 0, success_position_off = 0;
   int fault_free_runs = 0, false_alarm_runs = 0, false_alarm_stream_failures = 0,
       false_alarm_failsafe_landings = 0;
@@ -75,6 +78,10 @@ std::vector<StackFigures> figures(const CampaignPlan& plan, const Outcomes& outc
     s.runs_with_failsafe_landing += o.failsafe_landings.empty() ? 0 : 1;
     s.resumed_global += o.resumed_global ? 1 : 0;
     s.recovered_global += o.recovered_global ? 1 : 0;
+    if (!o.failsafe_landings.empty() && o.recoverable) {
+      ++s.failsafe_recoverable;
+      s.failsafe_recoverable_recovered += o.recovered_global ? 1 : 0;
+    }
     if (o.mission_complete && o.home_distance_m > kHomeToleranceM) ++s.success_far_from_home;
     if (o.mission_complete && o.max_good_position_error_m > kGoodPositionToleranceM) {
       ++s.success_position_off;
@@ -147,6 +154,8 @@ json outcomeJson(const RunOutcome& o) {
           {"failsafe_landings", landings},
           {"resumed_global", o.resumed_global},
           {"recovered_global", o.recovered_global},
+          {"recoverable", o.recoverable},
+          {"unrecoverable_because", o.recoverable ? json(nullptr) : json(o.unrecoverable_because)},
           {"home_distance_m", r4(o.home_distance_m)},
           {"max_good_position_error_m", r4(o.max_good_position_error_m)},
           {"summary_max_position_error_m", r4(o.summary_max_position_error_m)},
@@ -164,6 +173,8 @@ json figuresJson(const StackFigures& s) {
           {"runs_with_failsafe_landing", s.runs_with_failsafe_landing},
           {"resumed_global", s.resumed_global},
           {"recovered_global", s.recovered_global},
+          {"failsafe_runs_recoverable", s.failsafe_recoverable},
+          {"failsafe_runs_recoverable_recovered", s.failsafe_recoverable_recovered},
           {"success_farther_than_2m_from_home", s.success_far_from_home},
           {"success_with_good_position_off_by_more_than_1m", s.success_position_off},
           {"home_distance_m", s.home_distance_m.toJson()},
@@ -205,6 +216,7 @@ std::string cell(const std::optional<RunOutcome>& o) {
   if (!o->failsafe_landings.empty()) {
     s += ", " + std::to_string(o->failsafe_landings.size()) + " fail-safe";
     s += o->recovered_global ? " (recovered)" : (o->resumed_global ? " (resumed)" : "");
+    if (!o->recoverable) s += " (unrecoverable)";
   }
   if (o->frame_breaks > 0) s += ", " + std::to_string(o->frame_breaks) + " frame break(s)";
   return s;
@@ -311,6 +323,14 @@ std::string campaignMarkdown(const CampaignPlan& plan, const Outcomes& outcomes,
   row("… recovered Global and finished", [](const StackFigures& s) {
     return ofRuns(s.recovered_global, s.runs_with_failsafe_landing);
   });
+  row("… of those with a recoverable fault: recovered Global and finished",
+      [](const StackFigures& s) {
+        std::string c = ofRuns(s.failsafe_recoverable_recovered, s.failsafe_recoverable);
+        if (s.failsafe_recoverable > 0) {
+          c += fmt(" (%.0f %%)", 100.0 * s.failsafe_recoverable_recovered / s.failsafe_recoverable);
+        }
+        return c;
+      });
   row("SUCCESS > 2 m from home",
       [](const StackFigures& s) { return std::to_string(s.success_far_from_home); });
   row("SUCCESS with a Good position off > 1 m",
@@ -365,6 +385,15 @@ std::string campaignMarkdown(const CampaignPlan& plan, const Outcomes& outcomes,
     }
     md << " " << c << " |";
     if (i + 1 == plan.runs.size() || plan.runs[i + 1].stack == 0) md << "\n";
+  }
+  bool heading = false;
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+    if (!outcomes[i] || outcomes[i]->recoverable) continue;
+    if (!heading) {
+      md << "\n## Unrecoverable faults\n\n";
+      heading = true;
+    }
+    md << "- `" << plan.runs[i].id << "`: " << outcomes[i]->unrecoverable_because << "\n";
   }
   return md.str();
 }

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -230,6 +231,45 @@ bool upAt(const std::vector<EventRow>& events, const std::string& stream, double
   return up;
 }
 
+// The intervals [from, to] (s) in which every stream of the stack was expected blind at once,
+// from the applied faults the vehicle met (onset to the fault's end).
+void judgeRecoverable(RunOutcome& o, const PlannedRun& run, const Stack& stack) {
+  using Interval = std::pair<double, double>;
+  std::vector<Interval> all_blind = {{-1e300, 1e300}};
+  for (const std::string& s : stack.streams) {
+    std::vector<Interval> blind;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < run.faults.size(); ++i) {
+      if (!run.applied[i]) continue;
+      const FaultDetection& d = o.detections.at(k++);
+      if (!d.onset_s || std::find(d.affected.begin(), d.affected.end(), s) == d.affected.end()) {
+        continue;
+      }
+      blind.emplace_back(*d.onset_s, faultEndS(run.faults[i]));
+    }
+    std::vector<Interval> next;
+    for (const Interval& a : all_blind) {
+      for (const Interval& b : blind) {
+        const double from = std::max(a.first, b.first), to = std::min(a.second, b.second);
+        if (to > from) next.emplace_back(from, to);
+      }
+    }
+    all_blind = std::move(next);
+  }
+  if (stack.streams.empty()) all_blind.clear();
+  for (const Interval& i : all_blind) {
+    if (i.second - i.first <= kMaxUntrackedS) continue;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "every stream of the stack blind at once for %.1f s (%.1f-%.1f s), longer than "
+                  "HeRO may dead-reckon (%.0f s): the position frame breaks",
+                  i.second - i.first, i.first, i.second, kMaxUntrackedS);
+    o.recoverable = false;
+    o.unrecoverable_because = buf;
+    return;
+  }
+}
+
 }  // namespace
 
 bool runFinished(const std::string& run_dir) {
@@ -388,6 +428,7 @@ RunOutcome evaluateRun(const RunFiles& files, const CampaignPlan& plan, const Pl
     }
     o.detections.push_back(d);
   }
+  judgeRecoverable(o, run, stack);
   return o;
 }
 

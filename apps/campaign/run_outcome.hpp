@@ -53,7 +53,18 @@ struct RunOutcome {
   int frame_breaks = 0;
   std::vector<std::pair<double, std::string>> stream_failures;  // (t_s, stream), in time order
   std::vector<FaultDetection> detections;                       // one per applied fault
+  // Whether the run's faults leave HeRO a way back to Global, judged from the faults drawn and
+  // where the vehicle met them, not from what the stack did: not when, by the faults' expected
+  // effects (FaultDetection::affected), every stream of the stack was blind at once for longer
+  // than HeRO may dead-reckon (kMaxUntrackedS): the position frame then breaks by design, the map
+  // and home are dropped, and the mission cannot finish at home. `unrecoverable_because` says so.
+  bool recoverable = true;
+  std::string unrecoverable_because;
 };
+
+// HeRO's limit on a time with nothing tracking the motion before a re-selected stream breaks
+// the position frame (estimation/resiliency_logic.cpp, kMaxUntrackedS).
+inline constexpr double kMaxUntrackedS = 1.0;
 
 // The text of a finished run folder's files, and the frame-break times read from its LCM log.
 struct RunFiles {

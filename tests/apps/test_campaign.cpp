@@ -553,6 +553,61 @@ TEST(CampaignReport, OutcomesOfAHandMadeRun) {
   EXPECT_GT(evaluateRun(unbroken, plan, run, "hand-made").max_good_position_error_m, 3.0);
 }
 
+TEST(CampaignReport, AFaultIsUnrecoverableWhenEveryStreamOfTheStackIsBlindTogetherTooLong) {
+  CampaignPlan plan =
+      handMadePlan(with("probability: 0.5\n    streams", "probability: 0.0\n    streams"));
+  // Mine-wide darkness 15-20 s blinds the VIO and the flow; the LIO still sees: recoverable.
+  DrawnFault dark;
+  dark.kind = FaultKind::Darkness;
+  dark.name = "campaign_darkness_2";
+  dark.start_s = 15.0;
+  dark.duration_s = 5.0;
+  dark.scale = 0.05;
+  PlannedRun hero = plan.runs[0];
+  ASSERT_EQ(plan.spec.stacks.at(hero.stack).name, "hero");
+  hero.faults = {dark};
+  hero.applied = {true};
+  RunOutcome o = evaluateRun(brokenFrameRun(), plan, hero, "dark");
+  EXPECT_TRUE(o.recoverable) << o.unrecoverable_because;
+  // The LIO's process dies at 17 s and is back at 20 s: 17-20 s nothing sees, longer than HeRO
+  // may dead-reckon.
+  DrawnFault crash;
+  crash.kind = FaultKind::StreamCrash;
+  crash.name = "campaign_stream_crash_1";
+  crash.stream = "lio";
+  crash.start_s = 17.0;
+  crash.duration_s = 3.0;
+  hero.faults = {crash, dark};
+  hero.applied = {true, true};
+  o = evaluateRun(brokenFrameRun(), plan, hero, "dark and a crash");
+  EXPECT_FALSE(o.recoverable);
+  EXPECT_THAT(o.unrecoverable_because, HasSubstr("blind at once for 3.0 s (17.0-20.0 s)"));
+  // Overlapping by 1 s only (the darkness ends at 18 s): within the limit.
+  hero.faults[1].duration_s = 3.0;
+  EXPECT_TRUE(evaluateRun(brokenFrameRun(), plan, hero, "short overlap").recoverable);
+  // The VIO alone is blind in the darkness: for that stack nothing tracks for 5 s.
+  PlannedRun vio = plan.runs[1];
+  ASSERT_EQ(plan.spec.stacks.at(vio.stack).name, "vio_only");
+  vio.faults = {dark};
+  vio.applied = {true};
+  EXPECT_FALSE(evaluateRun(brokenFrameRun(), plan, vio, "vio dark").recoverable);
+  // The report counts the recoverable fail-safe runs and lists the others with the reason.
+  Outcomes outcomes(plan.runs.size());
+  outcomes[0] = o;
+  outcomes[1] = evaluateRun(brokenFrameRun(), plan, vio, "vio dark");
+  const nlohmann::json j = nlohmann::json::parse(campaignJson(plan, outcomes));
+  EXPECT_EQ(j["stacks"][0]["figures"]["failsafe_runs_recoverable"], 0);
+  EXPECT_EQ(j["stacks"][1]["figures"]["failsafe_runs_recoverable"], 0);
+  outcomes[0] = evaluateRun(brokenFrameRun(), plan, plan.runs[0], "no fault");
+  const nlohmann::json k = nlohmann::json::parse(campaignJson(plan, outcomes));
+  EXPECT_EQ(k["stacks"][0]["figures"]["failsafe_runs_recoverable"], 1);
+  EXPECT_EQ(k["stacks"][0]["figures"]["failsafe_runs_recoverable_recovered"], 1);
+  const std::string md = campaignMarkdown(plan, outcomes, std::nullopt);
+  EXPECT_THAT(md, HasSubstr("recoverable fault: recovered Global and finished | 1 / 1 (100 %) |"));
+  EXPECT_THAT(md, HasSubstr("## Unrecoverable faults"));
+  EXPECT_THAT(md, HasSubstr("- `" + plan.runs[1].id + "`: every stream of the stack blind"));
+}
+
 TEST(CampaignReport, FiguresPerStackFalseAlarmsAndADeterministicJson) {
   const CampaignPlan plan = handMadePlan();
   Outcomes outcomes(plan.runs.size());
