@@ -222,6 +222,7 @@ StreamConfig parseStreamConfig(const YAML::Node& node, const std::string& file,
     s.number("max_angular_rate_rad_s", c.jump.max_angular_rate_rad_s, 0.0, kBig);
     s.number("position_margin_m", c.jump.position_margin_m, 0.0, kBig);
     s.number("velocity_margin_m_s", c.jump.velocity_margin_m_s, 0.0, kBig);
+    s.number("velocity_sigmas", c.jump.velocity_sigmas, 0.0, 1000.0);
     s.number("attitude_margin_rad", c.jump.attitude_margin_rad, 0.0, 10.0);
   });
   named.section("divergence", [&](MapReader& s) {

@@ -44,6 +44,11 @@ struct JumpThresholds {
   double max_angular_rate_rad_s = 4.0;
   double position_margin_m = 0.05;  // noise allowance per sample
   double velocity_margin_m_s = 0.2;
+  // A stream that reports its velocity covariance is also allowed this many of its own standard
+  // deviations of the step (sqrt of the two samples' summed traces): a stream that says its
+  // velocity is noisy (optical flow over dust, high above the floor) is not failed for the noise
+  // it admits; 0 leaves only the fixed margin.
+  double velocity_sigmas = 4.0;
   double attitude_margin_rad = 0.05;
 };
 

@@ -36,7 +36,11 @@ CheckResult JumpCheck::evaluate(const OdometrySample& s) {
     const bool world = s.has(kAttitude) && prev.has(kAttitude);
     const double dv = world ? (s.q_world_body * s.v_body - prev.q_world_body * prev.v_body).norm()
                             : (s.v_body - prev.v_body).norm();
-    const double allowed = t_.max_accel_m_s2 * dt + t_.velocity_margin_m_s;
+    double allowed = t_.max_accel_m_s2 * dt + t_.velocity_margin_m_s;
+    if (s.has_v_cov && prev.has_v_cov && t_.velocity_sigmas > 0.0) {
+      const double var = s.v_cov.trace() + prev.v_cov.trace();
+      if (std::isfinite(var) && var > 0.0) allowed += t_.velocity_sigmas * std::sqrt(var);
+    }
     if (dv > allowed)
       return CheckResult::fail(kName, dv, allowed, "velocity jump beyond kinematic limit (m/s)");
   }

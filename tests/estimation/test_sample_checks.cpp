@@ -51,6 +51,37 @@ TEST(JumpCheck, UsesVelocityWhenProvided) {
   EXPECT_FALSE(jc.evaluate(d).pass);
 }
 
+TEST(JumpCheck, AStreamIsAllowedTheVelocityNoiseItReports) {
+  // A velocity-only stream (optical flow) whose velocity steps by 1.3 m/s in 50 ms: beyond the
+  // kinematic limit (15 m/s^2 x 0.05 s + 0.2 m/s = 0.95 m/s) for a stream that claims 0.02 m/s,
+  // within it for one that reports 0.2 m/s per axis (+ 4 x sqrt(2 x 3 x 0.04) = 1.96 m/s; 0.02 m/s
+  // adds 0.2).
+  const auto flow = [](hero::TimeUs t, double vx, double sigma) {
+    OdometrySample s;
+    s.stamp_us = t;
+    s.fields = kBodyVelocity;
+    s.v_body = {vx, 0, 0};
+    s.has_v_cov = true;
+    s.v_cov = Eigen::Matrix3d::Identity() * sigma * sigma;
+    return s;
+  };
+  for (const double sigma : {0.02, 0.2}) {
+    JumpCheck jc(JumpThresholds{});
+    EXPECT_TRUE(jc.evaluate(flow(0, 0.5, sigma)).pass);
+    const CheckResult r = jc.evaluate(flow(50'000, 1.8, sigma));
+    EXPECT_EQ(r.pass, sigma > 0.1) << "sigma " << sigma;
+    if (!r.pass) {
+      EXPECT_NEAR(r.threshold, 0.95 + 4.0 * std::sqrt(6.0 * sigma * sigma), 1e-9);
+    }
+  }
+  // Without the allowance (velocity_sigmas 0) the noisy stream fails too.
+  JumpThresholds strict;
+  strict.velocity_sigmas = 0.0;
+  JumpCheck jc(strict);
+  EXPECT_TRUE(jc.evaluate(flow(0, 0.5, 0.2)).pass);
+  EXPECT_FALSE(jc.evaluate(flow(50'000, 1.8, 0.2)).pass);
+}
+
 TEST(JumpCheck, AttitudeJumpFails) {
   JumpCheck jc(JumpThresholds{});
   EXPECT_TRUE(jc.evaluate(at(0, 0)).pass);
