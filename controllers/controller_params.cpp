@@ -108,6 +108,7 @@ void validate(const ControllerParams& p) {
   requirePositive(al.still_speed_m_s, "attitude_land.still_speed_m_s");
   requirePositive(al.still_deficit, "attitude_land.still_deficit");
   requirePositive(al.still_s, "attitude_land.still_s");
+  requireNonNegative(al.measured_vz_blend_s, "attitude_land.measured_vz_blend_s");
 
   const OpenLoopLandParams& ol = p.open_loop_land;
   requirePositive(ol.descent_speed_m_s, "open_loop_land.descent_speed_m_s");

@@ -87,6 +87,12 @@ struct AttitudeLandParams {
   double still_speed_m_s = 0.1;
   double still_deficit = 0.03;
   double still_s = 1.0;
+  // While the quality vector vouches for the vertical velocity, the accelerometer-integrated
+  // estimate is pulled towards it with this time constant (s), and the accelerometer's bias is
+  // learned from the difference (a critically damped second-order complementary filter): an
+  // accelerometer bias cannot then speed a long descent up into the floor or turn it into a
+  // climb. 0: accelerometer only.
+  double measured_vz_blend_s = 0.5;
 };
 
 // Open-loop landing (nothing trusted): thrust = hover - m * descent_accel until the descent speed

@@ -183,6 +183,7 @@ void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now
   land_vz_est_m_s_ = vz0;
   land_vz_ref_m_s_ = vz0;
   land_still_s_ = 0.0;
+  land_az_bias_m_s2_ = 0.0;
   land_up_dv_left_m_s_ = std::max(0.0, -params_.attitude_land.descent_speed_m_s - vz0) +
                          params_.attitude_land.max_up_dv_m_s;
   // Nor does the blend into a landing carry on a climb: it starts from the hover thrust at most.
@@ -681,7 +682,16 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
   } else {
     land_vz_ref_m_s_ = target;
   }
-  land_vz_est_m_s_ = accel_ok ? land_vz_est_m_s_ + m.a_world.z() * dt_s : land_vz_ref_m_s_;
+  land_vz_est_m_s_ =
+      accel_ok ? land_vz_est_m_s_ + (m.a_world.z() - land_az_bias_m_s2_) * dt_s : land_vz_ref_m_s_;
+  if (m.vertical_velocity_good && p.measured_vz_blend_s > 0.0) {
+    // Second-order complementary filter, critically damped: the residual pulls the estimate
+    // (gain 1/tau) and learns the accelerometer's bias (gain 1/(4 tau^2)).
+    const double residual = m.v_world.z() - land_vz_est_m_s_;
+    const double tau = p.measured_vz_blend_s;
+    land_vz_est_m_s_ += std::min(1.0, dt_s / tau) * residual;
+    if (accel_ok) land_az_bias_m_s2_ -= residual * dt_s / (4.0 * tau * tau);
+  }
   status_.velocity_error_m_s.z() = land_vz_ref_m_s_ - land_vz_est_m_s_;
 
   const Limits& lim = params_.limits;

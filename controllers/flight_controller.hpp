@@ -104,6 +104,7 @@ class FlightController {
 
   // Landings.
   double land_vz_est_m_s_ = 0.0;
+  double land_az_bias_m_s2_ = 0.0;  // the landing's estimate of the accelerometer's z bias
   double land_vz_ref_m_s_ = 0.0;
   double land_up_dv_left_m_s_ = 0.0;  // upward velocity change the landing may still command
   double land_still_s_ = 0.0;         // not descending on less than hover thrust for this long

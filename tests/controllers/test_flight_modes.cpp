@@ -440,6 +440,38 @@ TEST(FlightModes, AttitudeLandingNeverClimbsOnAFailingStreamsLastVerticalVelocit
   EXPECT_TRUE(b.fc.status().landed);
 }
 
+TEST(FlightModes,
+     AttitudeLandingOnABiasedAccelerometerHoldsItsDescentSpeedToTheGoodVerticalVelocity) {
+  // HeRO's accelerometer (bias-corrected by its filter) reads 0.4 m/s^2 too much upward: integrated
+  // alone, the descent looks ever slower than it is and the landing speeds it up into the floor.
+  // While the quality vector vouches for the vertical velocity, the landing follows that instead.
+  const auto land = [](double blend_s) {
+    Bench b;
+    ControllerParams p = b.fc.params();
+    p.attitude_land.measured_vz_blend_s = blend_s;
+    b.fc = FlightController(p);
+    b.takeOffAndHover(2.0);
+    b.perceive = [](const sim::QuadrotorState& q) {
+      estimation::HeroState h = test::heroStateOf(q);
+      h.p_world.setConstant(std::numeric_limits<double>::quiet_NaN());
+      h.quality = {false, true, true, true, true};  // no position; height and velocities Good
+      h.a_body = q.q_world_body.conjugate() * (q.a_world + Eigen::Vector3d(0.0, 0.0, 0.4));
+      return h;
+    };
+    ControlSetpoint sp;
+    sp.mode = ControlMode::AttitudeLand;
+    b.run(sp, 20.0);
+    EXPECT_FALSE(b.s.crash.has_value()) << "blend " << blend_s;
+    return b.s.last_touchdown ? b.s.last_touchdown->vertical_speed_m_s : 99.0;
+  };
+  const double accelerometer_only = land(0.0);
+  const double blended = land(0.5);
+  std::printf("touchdown on a +0.4 m/s^2 accelerometer bias: %.3f m/s alone, %.3f m/s blended\n",
+              accelerometer_only, blended);
+  EXPECT_GT(accelerometer_only, 0.55);
+  EXPECT_LT(blended, 0.4);
+}
+
 TEST(FlightModes, AttitudeLandingWithVibrationNoiseDetectsNoFalseTouchdown) {
   Bench b;
   b.takeOffAndHover(2.0);
