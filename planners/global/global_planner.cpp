@@ -175,6 +175,8 @@ void validate(const GlobalPlannerParams& params) {
   requireRange(params.validity_resolution_m, 0.0, 1e3, true, "validity_resolution_m",
                "finite and > 0 m");
   requireRange(params.range_m, 0.0, 1e6, true, "range_m", "finite and > 0 m");
+  requireRange(params.goal_recovery_radius_m, 0.0, 10.0, false, "goal_recovery_radius_m",
+               "in [0, 10] m");
   requireRange(params.start_recovery_radius_m, 0.0, 10.0, false, "start_recovery_radius_m",
                "in [0, 10] m");
 }
@@ -199,7 +201,29 @@ GlobalPlanner::GlobalPlanner(const GlobalPlannerParams& params) : params_(params
 }
 
 GlobalPlan GlobalPlanner::plan(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
-                               const Eigen::Vector3d& goal) const {
+                               const Eigen::Vector3d& requested_goal) const {
+  Eigen::Vector3d goal = requested_goal;
+  std::string goal_note;
+  if (params_.goal_recovery_radius_m > 0.0 && goal.allFinite() && world.inBounds(goal) &&
+      !world.stateFree(goal)) {
+    if (const std::optional<Eigen::Vector3d> free = nearestFreeState(
+            world, goal, params_.goal_recovery_radius_m, params_.validity_resolution_m)) {
+      goal = *free;
+      goal_note = "goal " + where(requested_goal) +
+                  " too close to rock or unknown space: the path ends " +
+                  std::to_string((goal - requested_goal).norm()) + " m from it at " + where(goal);
+    }
+  }
+  GlobalPlan planned = planWithStartRecovery(world, start, goal);
+  if (!goal_note.empty() && planned.status == PlanStatus::Solved) {
+    planned.reason = planned.reason.empty() ? goal_note : planned.reason + "; " + goal_note;
+  }
+  return planned;
+}
+
+GlobalPlan GlobalPlanner::planWithStartRecovery(const maps::CollisionWorld& world,
+                                                const Eigen::Vector3d& start,
+                                                const Eigen::Vector3d& goal) const {
   GlobalPlan direct = planFrom(world, start, goal);
   if (direct.status != PlanStatus::StartInvalid || params_.start_recovery_radius_m <= 0.0 ||
       !start.allFinite() || !world.inBounds(start)) {

@@ -54,6 +54,10 @@ struct GlobalPlannerParams {
   // free state within this distance (m, >= 0; 0: no recovery, StartInvalid as before). The
   // back-off segment itself is not checked: it stays within the vehicle's own clearance.
   double start_recovery_radius_m = 0.6;
+  // Likewise a goal the collision world refuses (home, after a re-init left the map a little
+  // inconsistent near it) is replaced by the nearest free state within this distance (m, >= 0;
+  // 0: GoalInvalid as before); the plan ends there and its reason says how far from the goal.
+  double goal_recovery_radius_m = 0.6;
 };
 
 // Throws std::invalid_argument naming the field and the expected range.
@@ -100,6 +104,8 @@ class GlobalPlanner {
                                                  std::size_t from_index) const;
 
  private:
+  GlobalPlan planWithStartRecovery(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
+                                   const Eigen::Vector3d& goal) const;
   GlobalPlan planFrom(const maps::CollisionWorld& world, const Eigen::Vector3d& start,
                       const Eigen::Vector3d& goal) const;
 

@@ -210,6 +210,26 @@ TEST(GlobalPlanner, AStartTooCloseToTheWallIsRecoveredByAShortBackOff) {
   EXPECT_FALSE(world.firstInvalidSegment(rest, 0, 0.05).has_value());
 }
 
+// Home recorded 0.3 m from the wall (or a map that a re-init left a little off near it): the plan
+// ends at the nearest free state instead of refusing the goal.
+TEST(GlobalPlanner, AGoalTooCloseToTheWallIsReplacedByTheNearestFreeState) {
+  const maps::CollisionWorld world(tunnelMap(), {});
+  const Eigen::Vector3d near_wall(10.0, 1.7, 1.5);
+  ASSERT_FALSE(world.stateFree(near_wall));
+  const GlobalPlan plan = GlobalPlanner{}.plan(world, kStart, near_wall);
+  ASSERT_EQ(plan.status, PlanStatus::Solved) << plan.reason;
+  const Eigen::Vector3d end = plan.waypoints_m.back();
+  EXPECT_TRUE(world.stateFree(end));
+  EXPECT_LE((end - near_wall).norm(), 0.6 + 1e-9);
+  EXPECT_LT(end.y(), near_wall.y()) << "away from the wall";
+  EXPECT_NE(plan.reason.find("the path ends"), std::string::npos) << plan.reason;
+  EXPECT_FALSE(world.firstInvalidSegment(plan.waypoints_m, 0, 0.05).has_value());
+  // Without the recovery the goal is refused.
+  GlobalPlannerParams strict;
+  strict.goal_recovery_radius_m = 0.0;
+  EXPECT_EQ(GlobalPlanner(strict).plan(world, kStart, near_wall).status, PlanStatus::GoalInvalid);
+}
+
 TEST(GlobalPlanner, AnObstacleAddedOnThePathIsReportedByThePathCheck) {
   const maps::CollisionWorld world(tunnelMap(), {});
   const GlobalPlanner planner;
