@@ -109,6 +109,12 @@ void validate(const ControllerParams& p) {
   requirePositive(al.still_deficit, "attitude_land.still_deficit");
   requirePositive(al.still_s, "attitude_land.still_s");
   requireNonNegative(al.measured_vz_blend_s, "attitude_land.measured_vz_blend_s");
+  requireNonNegative(al.vz_lookback_s, "attitude_land.vz_lookback_s");
+  if (al.vz_lookback_s > 1.0) {
+    throw std::invalid_argument(
+        "ControllerParams.attitude_land.vz_lookback_s must be <= 1 s, got " +
+        std::to_string(al.vz_lookback_s));
+  }
 
   const OpenLoopLandParams& ol = p.open_loop_land;
   requirePositive(ol.descent_speed_m_s, "open_loop_land.descent_speed_m_s");

@@ -88,11 +88,16 @@ struct AttitudeLandParams {
   double still_deficit = 0.03;
   double still_s = 1.0;
   // While the quality vector vouches for the vertical velocity, the accelerometer-integrated
-  // estimate is pulled towards it with this time constant (s), and the accelerometer's bias is
-  // learned from the difference (a critically damped second-order complementary filter): an
-  // accelerometer bias cannot then speed a long descent up into the floor or turn it into a
-  // climb. 0: accelerometer only.
+  // estimate is pulled towards it (gain 1 / this, s; the error settles in about twice this), and
+  // the accelerometer's bias is learned from the difference (a critically damped second-order
+  // complementary filter): an accelerometer bias cannot then speed a long descent up into the
+  // floor or turn it into a climb. 0: accelerometer only.
   double measured_vz_blend_s = 0.5;
+  // A landing that starts without a vouched vertical velocity starts from the vouched one at least
+  // this long (s, <= 1) before the last vouched one (the failing stream's last window), carried
+  // forward with the accelerometer; from the commanded one when the controller's history (its
+  // last 512 updates) holds none or a step without the accelerometer since.
+  double vz_lookback_s = 0.5;
 };
 
 // Open-loop landing (nothing trusted): thrust = hover - m * descent_accel until the descent speed

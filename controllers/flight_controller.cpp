@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "controllers/thrust_vector.hpp"
 
@@ -132,10 +133,13 @@ void FlightController::reset() {
   height_known_ = false;
   last_vz_m_s_ = 0.0;
   last_vz_cmd_m_s_ = 0.0;
+  vz_history_size_ = 0;
+  vz_history_next_ = 0;
   blending_ = false;
   blend_from_thrust_n_ = 0.0;
   blend_start_us_ = 0;
   land_vz_est_m_s_ = 0.0;
+  land_az_bias_m_s2_ = 0.0;
   land_vz_ref_m_s_ = 0.0;
   spinning_down_ = false;
   spin_down_start_us_ = 0;
@@ -143,6 +147,37 @@ void FlightController::reset() {
   bad_input_ = false;
   bad_since_us_ = 0;
   status_.hover_thrust_n = hover_thrust_n_;
+}
+
+void FlightController::recordVz(const Measured& m, TimeUs now_us, double dt_s) {
+  VzRecord& r = vz_history_[vz_history_next_];
+  r.stamp_us = now_us;
+  r.good = m.vertical_velocity_good;
+  r.vz_m_s = m.vertical_velocity_ok ? m.v_world.z() : 0.0;
+  r.accel_ok = m.accel_ok;
+  r.accel_dv_m_s = m.accel_ok ? m.a_world.z() * dt_s : 0.0;
+  vz_history_next_ = (vz_history_next_ + 1) % kVzHistory;
+  vz_history_size_ = std::min(vz_history_size_ + 1, kVzHistory);
+}
+
+double FlightController::vouchedVzCarriedForward() const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double lookback_s = params_.attitude_land.vz_lookback_s;
+  // Newest first. The failing window ends at the newest vouched record (a landing may start some
+  // time after the quality went Bad: a bad-input timeout, a braking phase); the record taken is
+  // the newest vouched one at least lookback_s older than that.
+  std::optional<TimeUs> last_vouched_us;
+  double carried_m_s = 0.0;  // the accelerometer's change over the records newer than r
+  for (std::size_t k = 0; k < vz_history_size_; ++k) {
+    const VzRecord& r = vz_history_[(vz_history_next_ + kVzHistory - 1 - k) % kVzHistory];
+    if (r.good && !last_vouched_us) last_vouched_us = r.stamp_us;
+    if (r.good && toSeconds(*last_vouched_us - r.stamp_us) >= lookback_s) {
+      return r.vz_m_s + carried_m_s;
+    }
+    if (!r.accel_ok) return nan;  // a step the accelerometer cannot carry the velocity over
+    carried_m_s += r.accel_dv_m_s;
+  }
+  return nan;
 }
 
 void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now_us) {
@@ -179,7 +214,13 @@ void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now
   // for it: a stream that is failing may have put a wrong one in its last window. Otherwise from
   // the vertical velocity the closed loop was commanding, which the vehicle was flying (a take-off
   // cut short is climbing: taken as 0, the landing would only slow the climb, never stop it).
-  const double vz0 = m.vertical_velocity_good ? last_vz_m_s_ : last_vz_cmd_m_s_;
+  // Better than the command (which a vehicle far off its path was not flying): the last vouched
+  // vertical velocity from before the failing stream's last window, carried forward with the
+  // accelerometer.
+  const double vouched = vouchedVzCarriedForward();
+  const double vz0 = m.vertical_velocity_good ? last_vz_m_s_
+                     : std::isfinite(vouched) ? vouched
+                                              : last_vz_cmd_m_s_;
   land_vz_est_m_s_ = vz0;
   land_vz_ref_m_s_ = vz0;
   land_still_s_ = 0.0;
@@ -233,6 +274,9 @@ ControlOutput FlightController::update(const estimation::HeroState& state,
     status_.fallback_landing = false;
     enterMode(sp.mode, m, now_us);
   }
+  // After a landing's entry, which carries the history forward to the last step; this step's
+  // accelerometer change is the landing's own first integration.
+  recordVz(m, now_us, dt_s);
 
   ControlOutput out;
   switch (active_) {
@@ -637,7 +681,7 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
     // On the floor the vertical velocity stays at zero while the thrust goes; in the air (a false
     // touchdown) the vehicle falls with it: withdraw the touchdown and resume the descent.
     if (!accel_ok) return spinDown(now_us, p.spin_down_s);
-    land_vz_est_m_s_ += m.a_world.z() * dt_s;
+    land_vz_est_m_s_ += (m.a_world.z() - land_az_bias_m_s2_) * dt_s;
     if (land_vz_est_m_s_ >= -(p.descent_speed_m_s + p.touchdown_abort_dv_m_s)) {
       return spinDown(now_us, p.spin_down_s);
     }

@@ -16,6 +16,9 @@
 // learned hover thrust with its integrators frozen, and if that lasts
 // ControllerParams::bad_input_timeout_s it lands by itself (AttitudeLand when the attitude is still
 // usable, OpenLoopLand otherwise) until reset() or a new setpoint mode.
+#include <array>
+#include <optional>
+
 #include "controllers/attitude_control.hpp"
 #include "controllers/attitude_estimator.hpp"
 #include "controllers/control_output.hpp"
@@ -96,6 +99,25 @@ class FlightController {
   bool height_known_ = false;
   double last_vz_m_s_ = 0.0;      // last vertical velocity a closed-loop mode trusted
   double last_vz_cmd_m_s_ = 0.0;  // and the vertical velocity it commanded (0 on the floor)
+
+  // The recent vertical velocities, whether the quality vector vouched for them, and the
+  // accelerometer's vertical velocity change over each step: a landing that starts without a
+  // vouched v_z takes the last vouched one at least attitude_land.vz_lookback_s old (before the
+  // failing stream's last window) carried forward with the accelerometer.
+  struct VzRecord {
+    TimeUs stamp_us = 0;
+    double vz_m_s = 0.0;
+    bool good = false;
+    bool accel_ok = false;
+    double accel_dv_m_s = 0.0;  // a_world.z * dt of the step that ended here
+  };
+  static constexpr std::size_t kVzHistory = 512;  // the last 512 updates: 2 s at 250 Hz
+  std::array<VzRecord, kVzHistory> vz_history_{};
+  std::size_t vz_history_size_ = 0, vz_history_next_ = 0;
+  void recordVz(const Measured& m, TimeUs now_us, double dt_s);
+  // The lookback estimate carried forward to the last recorded step, or NaN when the history
+  // holds no vouched v_z old enough or a step without the accelerometer since it.
+  double vouchedVzCarriedForward() const;
 
   // Mode-switch blend.
   double blend_from_thrust_n_ = 0.0;

@@ -472,6 +472,49 @@ TEST(FlightModes,
   EXPECT_LT(blended, 0.4);
 }
 
+TEST(FlightModes, AttitudeLandingAfterAPositionJumpStartsFromTheVelocityBeforeIt) {
+  // Climbing to 2.5 m, the stream's last window puts the position 1.5 m higher than it is and its
+  // velocity 1 m/s lower: the position loop commands a fast descent for 0.1 s, then the stream is
+  // failed and the landing starts with no vouched velocity. Taken from that command, the vehicle
+  // "is descending fast", the landing brakes, and the vehicle, truly still climbing, climbs on into
+  // the roof. From the last vouched vertical velocity (0.5 s before), carried forward with the
+  // accelerometer, it stops the climb.
+  Bench b;
+  b.takeOffAndHover(1.0);
+  ControlSetpoint climb;
+  climb.mode = ControlMode::Position;
+  climb.position_m = {0.0, 0.0, 2.5};
+  b.run(climb, 0.8);
+  ASSERT_GT(b.s.v_world.z(), 0.3);
+  b.perceive = [](const sim::QuadrotorState& q) {
+    estimation::HeroState h = test::heroStateOf(q);
+    h.p_world.z() += 1.5;
+    h.v_body = q.q_world_body.conjugate() * (q.v_world - Eigen::Vector3d(0.0, 0.0, 1.0));
+    return h;
+  };
+  b.run(climb, 0.1);
+  b.perceive = [](const sim::QuadrotorState& q) {
+    estimation::HeroState h = imuOnly(q, false);
+    h.quality = {false, false, false, false, true};
+    return h;
+  };
+  const double entry_z = b.s.p_world.z();
+  const double climb_vz = b.s.v_world.z();
+  double highest = entry_z;
+  ControlSetpoint land;
+  land.mode = ControlMode::AttitudeLand;
+  b.run(land, 20.0, [&] { highest = std::max(highest, b.s.p_world.z()); });
+  std::printf("landing begun climbing at %.2f m/s after a 1.5 m position jump: rose %.3f m\n",
+              climb_vz, highest - entry_z);
+  ASSERT_FALSE(b.s.crash.has_value());
+  ASSERT_TRUE(b.s.last_touchdown.has_value());
+  // No more than the descent-speed reference's ramp from the true climb allows
+  // (v^2 / (2 descent_accel_m_s2)); from the command or the failing window it climbs on.
+  const double ramp = b.fc.params().attitude_land.descent_accel_m_s2;
+  EXPECT_LT(highest - entry_z, climb_vz * climb_vz / (2.0 * ramp));
+  EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.5);
+}
+
 TEST(FlightModes, AttitudeLandingWithVibrationNoiseDetectsNoFalseTouchdown) {
   Bench b;
   b.takeOffAndHover(2.0);
