@@ -51,8 +51,9 @@ struct Stats {
 struct StackFigures {
   int runs = 0, finished = 0, crashed = 0, landed_safely = 0, mission_complete = 0;
   int runs_with_failsafe_landing = 0, resumed_global = 0, recovered_global = 0;
-  // Of the runs with a fail-safe landing, those whose faults were recoverable
-  // (RunOutcome::recoverable) and of those, the ones that recovered Global and finished.
+  // Of the runs of seeds with faults that had a fail-safe landing, those whose faults were
+  // recoverable (RunOutcome::recoverable) and of those, the ones that recovered Global and
+  // finished (a fail-safe landing in a fault-free seed is a false alarm, counted there).
   int failsafe_recoverable = 0, failsafe_recoverable_recovered = 0;
   int success_far_from_home = 0, success_position_off = 0;
   int fault_free_runs = 0, false_alarm_runs = 0, false_alarm_stream_failures = 0,
@@ -78,7 +79,7 @@ std::vector<StackFigures> figures(const CampaignPlan& plan, const Outcomes& outc
     s.runs_with_failsafe_landing += o.failsafe_landings.empty() ? 0 : 1;
     s.resumed_global += o.resumed_global ? 1 : 0;
     s.recovered_global += o.recovered_global ? 1 : 0;
-    if (!o.failsafe_landings.empty() && o.recoverable) {
+    if (!o.failsafe_landings.empty() && !run.faults.empty() && o.recoverable) {
       ++s.failsafe_recoverable;
       s.failsafe_recoverable_recovered += o.recovered_global ? 1 : 0;
     }
@@ -139,6 +140,7 @@ json outcomeJson(const RunOutcome& o) {
          {"up_at_onset", d.up_at_onset},
          {"down_at_onset", d.down_at_onset},
          {"onset_s", opt(d.onset_s)},
+         {"left_s", opt(d.left_s)},
          {"detected_s", opt(d.detected_s)},
          {"detected_by", d.detected_by.empty() ? json(nullptr) : json(d.detected_by)},
          {"latency_s",

@@ -233,8 +233,23 @@ bool upAt(const std::vector<EventRow>& events, const std::string& stream, double
 
 // The intervals [from, to] (s) in which every stream of the stack was expected blind at once,
 // from the applied faults the vehicle met (onset to the fault's end).
+using Interval = std::pair<double, double>;
+
+// The union of intervals, as disjoint intervals in time order (touching ones joined).
+std::vector<Interval> merged(std::vector<Interval> v) {
+  std::sort(v.begin(), v.end());
+  std::vector<Interval> out;
+  for (const Interval& i : v) {
+    if (!out.empty() && i.first <= out.back().second) {
+      out.back().second = std::max(out.back().second, i.second);
+    } else {
+      out.push_back(i);
+    }
+  }
+  return out;
+}
+
 void judgeRecoverable(RunOutcome& o, const PlannedRun& run, const Stack& stack) {
-  using Interval = std::pair<double, double>;
   std::vector<Interval> all_blind = {{-1e300, 1e300}};
   for (const std::string& s : stack.streams) {
     std::vector<Interval> blind;
@@ -245,8 +260,9 @@ void judgeRecoverable(RunOutcome& o, const PlannedRun& run, const Stack& stack) 
       if (!d.onset_s || std::find(d.affected.begin(), d.affected.end(), s) == d.affected.end()) {
         continue;
       }
-      blind.emplace_back(*d.onset_s, faultEndS(run.faults[i]));
+      blind.emplace_back(*d.onset_s, d.left_s.value_or(faultEndS(run.faults[i])));
     }
+    blind = merged(std::move(blind));
     std::vector<Interval> next;
     for (const Interval& a : all_blind) {
       for (const Interval& b : blind) {
@@ -254,7 +270,7 @@ void judgeRecoverable(RunOutcome& o, const PlannedRun& run, const Stack& stack) 
         if (to > from) next.emplace_back(from, to);
       }
     }
-    all_blind = std::move(next);
+    all_blind = merged(std::move(next));
   }
   if (stack.streams.empty()) all_blind.clear();
   for (const Interval& i : all_blind) {
@@ -406,8 +422,10 @@ RunOutcome evaluateRun(const RunFiles& files, const CampaignPlan& plan, const Pl
     } else {
       for (const StateRow& r : rows) {
         if (r.t_s < f.start_s || r.t_s >= end_s) continue;
-        if (insideFault(f, m.start_world + R0 * r.p_true)) {
-          d.onset_s = r.t_s;
+        const bool inside = insideFault(f, m.start_world + R0 * r.p_true);
+        if (!d.onset_s && inside) d.onset_s = r.t_s;
+        if (d.onset_s && !inside) {
+          d.left_s = r.t_s;
           break;
         }
       }

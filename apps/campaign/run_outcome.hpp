@@ -27,6 +27,8 @@ struct FaultDetection {
   std::vector<std::string> affected;
   std::vector<std::string> up_at_onset, down_at_onset;
   std::optional<double> onset_s;  // the vehicle met the fault (null: never did)
+  // A regional fault: when the vehicle left its region after the onset, before the fault ended.
+  std::optional<double> left_s;
   // The first failure of a stream of up_at_onset from the onset to 5 s after the fault's end.
   std::optional<double> detected_s;
   std::string detected_by;
@@ -55,9 +57,13 @@ struct RunOutcome {
   std::vector<FaultDetection> detections;                       // one per applied fault
   // Whether the run's faults leave HeRO a way back to Global, judged from the faults drawn and
   // where the vehicle met them, not from what the stack did: not when, by the faults' expected
-  // effects (FaultDetection::affected), every stream of the stack was blind at once for longer
-  // than HeRO may dead-reckon (kMaxUntrackedS): the position frame then breaks by design, the map
-  // and home are dropped, and the mission cannot finish at home. `unrecoverable_because` says so.
+  // effects (FaultDetection::affected, from the onset to the fault's end or to the vehicle leaving
+  // a regional one), every stream of the stack was blind at once for longer than kMaxUntrackedS.
+  // The position frame then breaks by design, the map and home are dropped, and the mission cannot
+  // finish at home: after the fault a stream still needs its re-initialisation and probation (2-3
+  // s) before it is selected, about what the output's dead-reckoning decay (2 s) counts as tracked,
+  // so an overlap beyond HeRO's untracked limit is what breaks the frame. An approximation: the
+  // report lists the reason; `unrecoverable_because` says it.
   bool recoverable = true;
   std::string unrecoverable_because;
 };

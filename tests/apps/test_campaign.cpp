@@ -488,17 +488,24 @@ RunFiles brokenFrameRun() {
   return f;
 }
 
-TEST(CampaignReport, OutcomesOfAHandMadeRun) {
-  CampaignPlan plan =
-      handMadePlan(with("probability: 0.5\n    streams", "probability: 0.0\n    streams"));
-  PlannedRun run = plan.runs[0];
-  // A mine-wide darkness from 15 s for 5 s: the VIO and the flow can see it, the LIO cannot.
+// A mine-wide darkness from 15 s for 5 s at 5 % of the light: the VIO and the flow lose tracking,
+// the LIO does not care.
+DrawnFault mineWideDarkness() {
   DrawnFault dark;
   dark.kind = FaultKind::Darkness;
   dark.name = "campaign_darkness_2";
   dark.start_s = 15.0;
   dark.duration_s = 5.0;
   dark.scale = 0.05;
+  return dark;
+}
+
+TEST(CampaignReport, OutcomesOfAHandMadeRun) {
+  CampaignPlan plan =
+      handMadePlan(with("probability: 0.5\n    streams", "probability: 0.0\n    streams"));
+  PlannedRun run = plan.runs[0];
+  // A mine-wide darkness from 15 s for 5 s: the VIO and the flow can see it, the LIO cannot.
+  const DrawnFault dark = mineWideDarkness();
   // A dust cloud the vehicle never meets.
   DrawnFault dust;
   dust.kind = FaultKind::DustCloud;
@@ -557,12 +564,7 @@ TEST(CampaignReport, AFaultIsUnrecoverableWhenEveryStreamOfTheStackIsBlindTogeth
   CampaignPlan plan =
       handMadePlan(with("probability: 0.5\n    streams", "probability: 0.0\n    streams"));
   // Mine-wide darkness 15-20 s blinds the VIO and the flow; the LIO still sees: recoverable.
-  DrawnFault dark;
-  dark.kind = FaultKind::Darkness;
-  dark.name = "campaign_darkness_2";
-  dark.start_s = 15.0;
-  dark.duration_s = 5.0;
-  dark.scale = 0.05;
+  const DrawnFault dark = mineWideDarkness();
   PlannedRun hero = plan.runs[0];
   ASSERT_EQ(plan.spec.stacks.at(hero.stack).name, "hero");
   hero.faults = {dark};
@@ -585,6 +587,21 @@ TEST(CampaignReport, AFaultIsUnrecoverableWhenEveryStreamOfTheStackIsBlindTogeth
   // Overlapping by 1 s only (the darkness ends at 18 s): within the limit.
   hero.faults[1].duration_s = 3.0;
   EXPECT_TRUE(evaluateRun(brokenFrameRun(), plan, hero, "short overlap").recoverable);
+  // Two darknesses back to back (15-17.6 s, 17.6-20 s) and a LIO crash across their seam
+  // (16.9-18.3 s): 1.4 s blind together, although each darkness overlaps the crash by 0.7 s only.
+  DrawnFault first = dark, second = dark;
+  first.duration_s = 2.6;
+  second.name = "campaign_darkness_4";
+  second.start_s = 17.6;
+  second.duration_s = 2.4;
+  DrawnFault seam = crash;
+  seam.start_s = 16.9;
+  seam.duration_s = 1.4;
+  hero.faults = {first, seam, second};
+  hero.applied = {true, true, true};
+  const RunOutcome seamed = evaluateRun(brokenFrameRun(), plan, hero, "seam");
+  EXPECT_FALSE(seamed.recoverable);
+  EXPECT_THAT(seamed.unrecoverable_because, HasSubstr("for 1.4 s (16.9-18.3 s)"));
   // The VIO alone is blind in the darkness: for that stack nothing tracks for 5 s.
   PlannedRun vio = plan.runs[1];
   ASSERT_EQ(plan.spec.stacks.at(vio.stack).name, "vio_only");
@@ -598,7 +615,10 @@ TEST(CampaignReport, AFaultIsUnrecoverableWhenEveryStreamOfTheStackIsBlindTogeth
   const nlohmann::json j = nlohmann::json::parse(campaignJson(plan, outcomes));
   EXPECT_EQ(j["stacks"][0]["figures"]["failsafe_runs_recoverable"], 0);
   EXPECT_EQ(j["stacks"][1]["figures"]["failsafe_runs_recoverable"], 0);
-  outcomes[0] = evaluateRun(brokenFrameRun(), plan, plan.runs[0], "no fault");
+  // The hero run of a seed whose only fault is the darkness: recoverable, and it recovered.
+  plan.runs[0].faults = {dark};
+  plan.runs[0].applied = {true};
+  outcomes[0] = evaluateRun(brokenFrameRun(), plan, plan.runs[0], "dark only");
   const nlohmann::json k = nlohmann::json::parse(campaignJson(plan, outcomes));
   EXPECT_EQ(k["stacks"][0]["figures"]["failsafe_runs_recoverable"], 1);
   EXPECT_EQ(k["stacks"][0]["figures"]["failsafe_runs_recoverable_recovered"], 1);
