@@ -27,9 +27,10 @@ struct FlightController::Measured {
   bool valid = false;
   bool attitude_ok = false;  // q and omega finite, q unit-like
   bool position_ok = false;
-  bool velocity_ok = false;             // all of v_body
-  bool vertical_velocity_ok = false;    // at least the vertical: v_world.z is usable
-  bool vertical_velocity_good = false;  // and the quality vector vouches for it
+  bool velocity_ok = false;               // all of v_body
+  bool vertical_velocity_ok = false;      // at least the vertical: v_world.z is usable
+  bool vertical_velocity_good = false;    // and the quality vector vouches for it
+  bool horizontal_velocity_good = false;  // v_body usable and the quality vector vouches for v_xy
   bool accel_ok = false;
   bool height_ok = false;
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
@@ -82,6 +83,7 @@ struct FlightController::Measured {
     }
     vertical_velocity_ok = velocity_ok || std::isfinite(s.v_body.z());
     vertical_velocity_good = vertical_velocity_ok && s.quality.vz;
+    horizontal_velocity_good = velocity_ok && s.quality.vxy;
     // HeRO's acceleration is its IMU's: stale once HeRO's attitude group is Bad.
     if (accel_ok && s.quality.att) {
       a_world = R * s.a_body;
@@ -96,6 +98,7 @@ struct FlightController::Measured {
   void finishFrom(const estimation::HeroState& s) {
     vertical_velocity_ok = velocity_ok || (attitude_ok && std::isfinite(s.v_body.z()));
     vertical_velocity_good = vertical_velocity_ok && s.quality.vz;
+    horizontal_velocity_good = velocity_ok && s.quality.vxy;
     accel_ok = attitude_ok && finite(s.a_body);
     if (accel_ok) a_world = R * s.a_body;
     if (std::isfinite(s.height_m)) {
@@ -283,11 +286,17 @@ ControlOutput FlightController::update(const estimation::HeroState& state,
     case ControlMode::Idle:
       out = runIdle();
       break;
-    case ControlMode::AttitudeLand:
+    case ControlMode::AttitudeLand: {
       // A fallback landing flies level: the setpoint is the failed mode's, not a landing's.
-      out = runAttitudeLand(m, status_.fallback_landing ? ControlSetpoint{} : sp, dt_s, now_us,
-                            contact);
+      ControlSetpoint land = status_.fallback_landing ? ControlSetpoint{} : sp;
+      // Without a vouched horizontal velocity to damp the drift on, the autopilot's own
+      // dead-reckoned one brakes what is left of the cruise (as in the own-attitude landing).
+      if (!m.horizontal_velocity_good && own_velocity_valid_ && m.attitude_ok) {
+        land.acceleration_m_s2.head<2>() = ownBrakeHeading(m.yaw_rad);
+      }
+      out = runAttitudeLand(m, land, dt_s, now_us, contact);
       break;
+    }
     case ControlMode::OpenLoopLand:
       out = own_attitude ? runOwnAttitudeLand(m, dt_s, now_us, contact)
                          : runOpenLoopLand(now_us, contact);
@@ -776,17 +785,18 @@ ControlOutput FlightController::runOwnAttitudeLand(const Measured& m, double dt_
   Measured own = m;
   own.valid = true;
   ControlSetpoint sp;
-  if (own_velocity_valid_) {
-    // Brake what is left of the cruise, in the heading frame the landing's tilt is given in.
-    const OpenLoopLandParams& p = params_.open_loop_land;
-    Eigen::Vector2d a = -p.brake_gain_1_s * own_velocity_world_.head<2>();
-    if (a.norm() > p.max_brake_accel_m_s2) a *= p.max_brake_accel_m_s2 / a.norm();
-    const double c = std::cos(own.yaw_rad);
-    const double s = std::sin(own.yaw_rad);
-    sp.acceleration_m_s2.x() = c * a.x() + s * a.y();
-    sp.acceleration_m_s2.y() = -s * a.x() + c * a.y();
-  }
+  if (own_velocity_valid_) sp.acceleration_m_s2.head<2>() = ownBrakeHeading(own.yaw_rad);
   return runAttitudeLand(own, sp, dt_s, now_us, contact);
+}
+
+Eigen::Vector2d FlightController::ownBrakeHeading(double yaw_rad) const {
+  // Brake what is left of the cruise, in the heading frame the landing's tilt is given in.
+  const OpenLoopLandParams& p = params_.open_loop_land;
+  Eigen::Vector2d a = -p.brake_gain_1_s * own_velocity_world_.head<2>();
+  if (a.norm() > p.max_brake_accel_m_s2) a *= p.max_brake_accel_m_s2 / a.norm();
+  const double c = std::cos(yaw_rad);
+  const double s = std::sin(yaw_rad);
+  return {c * a.x() + s * a.y(), -s * a.x() + c * a.y()};
 }
 
 ControlOutput FlightController::runOpenLoopLand(TimeUs now_us, const ContactHint& contact) {

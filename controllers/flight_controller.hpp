@@ -115,6 +115,8 @@ class FlightController {
   std::array<VzRecord, kVzHistory> vz_history_{};
   std::size_t vz_history_size_ = 0, vz_history_next_ = 0;
   void recordVz(const Measured& m, TimeUs now_us, double dt_s);
+  // The open-loop landing's brake on the autopilot's dead-reckoned velocity, heading frame.
+  Eigen::Vector2d ownBrakeHeading(double yaw_rad) const;
   // The lookback estimate carried forward to the last recorded step, or NaN when the history
   // holds no vouched v_z old enough or a step without the accelerometer since it.
   double vouchedVzCarriedForward() const;

@@ -141,3 +141,60 @@ TEST(AutopilotAttitude, OpenLoopLandingFromCruiseOnItLevelsBrakesAndTouchesDownS
   EXPECT_FALSE(b.last.motors_armed);
   EXPECT_LT(test::tiltOf(b.s), 0.05);
 }
+
+TEST(AutopilotAttitude, AnAttitudeLandingWithoutAVelocityBrakesOnTheAutopilotsOwn) {
+  // HeRO keeps its attitude but every velocity source is gone (the flow's range finder dropped
+  // out after a blast had blinded the cameras and the LiDAR): the attitude landing has nothing of
+  // HeRO's to damp the cruise on. With the autopilot's dead-reckoned velocity it brakes; without
+  // it, it coasts down the drift at cruise speed (a campaign run hit the side wall at 0.81 m/s).
+  const auto land = [](bool with_autopilot) {
+    Bench b;
+    AttitudeEstimator est;
+    const double g = b.qp.gravity_m_s2;
+    bool hero_velocity = true;
+    if (with_autopilot) {
+      b.autopilot = [&] {
+        const estimation::HeroState h = test::heroStateOf(b.s);
+        AttitudeAid aid;
+        aid.q_world_body = h.q_world_body;
+        aid.has_velocity = hero_velocity;
+        aid.v_world = b.s.v_world;
+        aid.has_specific_force = true;
+        aid.specific_force_body = h.a_body + h.q_world_body.conjugate() * Eigen::Vector3d(0, 0, g);
+        est.aid(aid);
+        est.addImu(imuOf(b.s, g));
+        return est.output(b.s.stamp_us);
+      };
+    }
+    b.takeOffAndHover(2.0, 10.0);
+    ControlSetpoint cruise;
+    cruise.mode = ControlMode::Velocity;
+    cruise.velocity_m_s = {1.0, 0.0, 0.0};
+    b.run(cruise, 6.0);
+    EXPECT_GT(b.s.v_world.x(), 0.9);
+    hero_velocity = false;
+    b.perceive = [](const sim::QuadrotorState& q) {
+      estimation::HeroState h = test::heroStateOf(q);
+      h.p_world.setConstant(std::numeric_limits<double>::quiet_NaN());
+      h.v_body.setConstant(std::numeric_limits<double>::quiet_NaN());
+      h.height_m = std::numeric_limits<double>::quiet_NaN();
+      h.quality = {false, false, false, false, true};
+      return h;
+    };
+    ControlSetpoint sp;
+    sp.mode = ControlMode::AttitudeLand;
+    const double x0 = b.s.p_world.x();
+    b.run(sp, 20.0);
+    EXPECT_FALSE(b.s.crash.has_value());
+    EXPECT_TRUE(b.s.last_touchdown.has_value());
+    return b.s.p_world.x() - x0;
+  };
+  const double coasted = land(false);
+  const double braked = land(true);
+  std::printf(
+      "attitude landing from 1 m/s cruise without a velocity: %.2f m coasting, %.2f m "
+      "braked on the autopilot's velocity\n",
+      coasted, braked);
+  EXPECT_GT(coasted, 3.0);
+  EXPECT_LT(braked, 2.0);
+}
