@@ -36,6 +36,19 @@ double angleBetween(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   return estimation::so3::angleOf(a.conjugate() * b);
 }
 
+// What HeRO hands the autopilot while it vouches for its state: the true attitude, specific
+// force and (when `with_velocity`) velocity.
+AttitudeAid aidFromTruth(const sim::QuadrotorState& s, double g, bool with_velocity) {
+  const estimation::HeroState h = test::heroStateOf(s);
+  AttitudeAid aid;
+  aid.q_world_body = h.q_world_body;
+  aid.has_velocity = with_velocity;
+  aid.v_world = s.v_world;
+  aid.has_specific_force = true;
+  aid.specific_force_body = h.a_body + h.q_world_body.conjugate() * Eigen::Vector3d(0, 0, g);
+  return aid;
+}
+
 }  // namespace
 
 TEST(AutopilotAttitude, FollowsTheAidLearnsItsGyroBiasAndCarriesOnAlone) {
@@ -94,16 +107,7 @@ TEST(AutopilotAttitude, OpenLoopLandingFromCruiseOnItLevelsBrakesAndTouchesDownS
   // the state at a tick, as the mean of its period would be.
   b.autopilot = [&] {
     {
-      if (hero_good) {
-        const estimation::HeroState h = test::heroStateOf(b.s);
-        AttitudeAid aid;
-        aid.q_world_body = h.q_world_body;
-        aid.has_velocity = true;
-        aid.v_world = b.s.v_world;
-        aid.has_specific_force = true;
-        aid.specific_force_body = h.a_body + h.q_world_body.conjugate() * Eigen::Vector3d(0, 0, g);
-        est.aid(aid);
-      }
+      if (hero_good) est.aid(aidFromTruth(b.s, g, true));
       est.addImu(imuOf(b.s, g));
     }
     return est.output(b.s.stamp_us);
@@ -154,14 +158,7 @@ TEST(AutopilotAttitude, AnAttitudeLandingWithoutAVelocityBrakesOnTheAutopilotsOw
     bool hero_velocity = true;
     if (with_autopilot) {
       b.autopilot = [&] {
-        const estimation::HeroState h = test::heroStateOf(b.s);
-        AttitudeAid aid;
-        aid.q_world_body = h.q_world_body;
-        aid.has_velocity = hero_velocity;
-        aid.v_world = b.s.v_world;
-        aid.has_specific_force = true;
-        aid.specific_force_body = h.a_body + h.q_world_body.conjugate() * Eigen::Vector3d(0, 0, g);
-        est.aid(aid);
+        est.aid(aidFromTruth(b.s, g, hero_velocity));
         est.addImu(imuOf(b.s, g));
         return est.output(b.s.stamp_us);
       };
