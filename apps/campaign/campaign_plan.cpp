@@ -235,6 +235,8 @@ MissionInfo describeMission(const std::string& mission_file) {
   for (const sim::EmulatedStreamSpec& s : m.sim.emulated_streams) {
     info.streams.push_back({s.name, sim::emulatedKindName(s.kind), s.failure, s.imu});
   }
+  info.hero_imus = m.sim.resiliency.imu.sources;
+  if (info.hero_imus.empty()) info.hero_imus.push_back(m.sim.imus.front().name);
   for (const sim::SegmentSpec& s : world.description().segments) {
     info.drifts.push_back({s.name, s.points_m});
   }
@@ -381,7 +383,8 @@ std::string planJson(const CampaignPlan& plan) {
                         {"tree", m.tree},
                         {"start_world", {m.start_world.x(), m.start_world.y(), m.start_world.z()}},
                         {"start_yaw_rad", m.start_yaw_rad},
-                        {"streams", streams}});
+                        {"streams", streams},
+                        {"hero_imus", m.hero_imus}});
   }
   json stacks = json::array();
   for (const Stack& s : plan.spec.stacks)
@@ -436,6 +439,7 @@ CampaignPlan parsePlanJson(const std::string& text, const std::string& file) {
         info.streams.push_back({st.at("name").get<std::string>(), st.at("kind").get<std::string>(),
                                 failureFromJson(st.at("failure")), st.value("imu", std::string())});
       }
+      info.hero_imus = m.value("hero_imus", std::vector<std::string>());
       p.missions.push_back(std::move(info));
     }
     for (const json& s : j.at("stacks")) {

@@ -38,6 +38,9 @@ struct MissionInfo {
   Eigen::Vector3d start_world = Eigen::Vector3d::Zero();
   double start_yaw_rad = 0.0;
   std::vector<StreamInfo> streams;
+  // The IMUs HeRO's vote reads (resiliency.imu.sources; the vehicle's first IMU when it names
+  // none): with all of them stopped HeRO has no attitude, so a velocity-only stream is blind too.
+  std::vector<std::string> hero_imus;
   std::vector<DriftPolyline> drifts;  // the world's segments
 };
 

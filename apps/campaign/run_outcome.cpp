@@ -196,7 +196,10 @@ double ramp(double v, double zero_at, double one_at) {
 // Whether the fault, at its full strength, makes the stream lose tracking (docs/sim_odometry.md,
 // "Models"): its quality factor below lost_quality, or one of its sensors gone for longer than
 // max_sensor_gap_s. A fault that only degrades the stream (more drift) is not expected to fail it.
-bool expectedToFail(const DrawnFault& f, const StreamInfo& s) {
+// A velocity-only stream (flow) gives HeRO nothing it can integrate once every IMU HeRO's vote
+// reads is stopped (no attitude to rotate the velocity with), so such an outage blinds it as well.
+bool expectedToFail(const DrawnFault& f, const StreamInfo& s,
+                    const std::vector<std::string>& hero_imus) {
   const sim::EmulatedFailure& x = s.failure;
   const bool inertial = s.kind == "vio" || s.kind == "lio";
   const bool gone_long = f.duration_s > x.max_sensor_gap_s;
@@ -212,9 +215,14 @@ bool expectedToFail(const DrawnFault& f, const StreamInfo& s) {
              f.scale <= 0.0 && gone_long;
     case FaultKind::StreamCrash:
       return f.stream == s.name && gone_long;
-    case FaultKind::ImuOutage:
-      return inertial && gone_long &&
-             (f.imus.empty() || std::find(f.imus.begin(), f.imus.end(), s.imu) != f.imus.end());
+    case FaultKind::ImuOutage: {
+      const auto stopped = [&f](const std::string& imu) {
+        return f.imus.empty() || std::find(f.imus.begin(), f.imus.end(), imu) != f.imus.end();
+      };
+      if (!gone_long) return false;
+      if (inertial) return stopped(s.imu);
+      return !hero_imus.empty() && std::all_of(hero_imus.begin(), hero_imus.end(), stopped);
+    }
   }
   return false;
 }
@@ -414,7 +422,7 @@ RunOutcome evaluateRun(const RunFiles& files, const CampaignPlan& plan, const Pl
     d.fault = f.name;
     for (const std::string& s : stack.streams) {
       const StreamInfo* info = streamInfo(m, s);
-      if (info != nullptr && expectedToFail(f, *info)) d.affected.push_back(s);
+      if (info != nullptr && expectedToFail(f, *info, m.hero_imus)) d.affected.push_back(s);
     }
     const double end_s = faultEndS(f);
     if (f.mine_wide) {

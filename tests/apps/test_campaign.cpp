@@ -313,6 +313,7 @@ faults:
   ASSERT_EQ(info.streams.size(), 3u);
   EXPECT_EQ(info.streams[0].imu, "hero_a");
   EXPECT_EQ(info.streams[1].imu, "hero_b");
+  EXPECT_EQ(info.hero_imus, (std::vector<std::string>{"hero_a", "hero_b"}));
   const CampaignPlan plan = expandCampaign(spec, {info}, "/tmp/unit_imus", "/opt/hero/bin/hero");
   ASSERT_EQ(plan.runs.size(), 2u);
   ASSERT_EQ(plan.runs[0].faults.size(), 1u);
@@ -327,6 +328,7 @@ faults:
   const CampaignPlan back = parsePlanJson(planJson(plan), "plan.json");
   EXPECT_EQ(back.runs[0].faults[0].imus, plan.runs[0].faults[0].imus);
   EXPECT_EQ(back.missions[0].streams[1].imu, "hero_b");
+  EXPECT_EQ(back.missions[0].hero_imus, info.hero_imus);
   // imus belongs to imu_outage only.
   EXPECT_THAT(errorOf(with("streams: [lio]", "streams: [lio]\n    imus: [hero_a]")),
               HasSubstr("unknown key 'imus'"));
@@ -626,6 +628,44 @@ TEST(CampaignReport, AFaultIsUnrecoverableWhenEveryStreamOfTheStackIsBlindTogeth
   EXPECT_THAT(md, HasSubstr("recoverable fault: recovered Global and finished | 1 / 1 (100 %) |"));
   EXPECT_THAT(md, HasSubstr("## Unrecoverable faults"));
   EXPECT_THAT(md, HasSubstr("- `" + plan.runs[1].id + "`: every stream of the stack blind"));
+}
+
+TEST(CampaignReport, AnOutageOfEveryImuHerosVoteReadsBlindsTheFlowToo) {
+  CampaignPlan plan =
+      handMadePlan(with("probability: 0.5\n    streams", "probability: 0.0\n    streams"));
+  MissionInfo& m = plan.missions.at(0);
+  m.hero_imus = {"hero_a", "hero_b"};
+  m.streams.at(0).imu = "hero_a";
+  m.streams.at(1).imu = "hero_b";
+  DrawnFault outage;
+  outage.kind = FaultKind::ImuOutage;
+  outage.name = "campaign_imu_outage_7";
+  outage.sensor = "imu";
+  outage.start_s = 17.0;
+  outage.duration_s = 3.0;
+  outage.imus = {"hero_a"};
+  PlannedRun hero = plan.runs[0];
+  ASSERT_EQ(plan.spec.stacks.at(hero.stack).name, "hero");
+  hero.faults = {outage};
+  hero.applied = {true};
+  // One IMU stops: the VIO on it is blind, the LIO on the other and the flow are not.
+  RunOutcome o = evaluateRun(brokenFrameRun(), plan, hero, "one imu");
+  ASSERT_EQ(o.detections.size(), 1u);
+  EXPECT_EQ(o.detections[0].affected, (std::vector<std::string>{"vio"}));
+  EXPECT_TRUE(o.recoverable) << o.unrecoverable_because;
+  // Both stop: HeRO has no attitude, so the flow's velocity cannot be integrated either.
+  hero.faults[0].imus = {"hero_a", "hero_b"};
+  o = evaluateRun(brokenFrameRun(), plan, hero, "both imus");
+  EXPECT_EQ(o.detections[0].affected, (std::vector<std::string>{"vio", "lio", "flow"}));
+  EXPECT_FALSE(o.recoverable);
+  EXPECT_THAT(o.unrecoverable_because, HasSubstr("for 3.0 s (17.0-20.0 s)"));
+  // The same for the flow alone; with one IMU left it still flies.
+  plan.spec.stacks.push_back({"flow_only", {"flow"}, 0});
+  PlannedRun flow = hero;
+  flow.stack = plan.spec.stacks.size() - 1;
+  EXPECT_FALSE(evaluateRun(brokenFrameRun(), plan, flow, "flow, both imus").recoverable);
+  flow.faults[0].imus = {"hero_b"};
+  EXPECT_TRUE(evaluateRun(brokenFrameRun(), plan, flow, "flow, one imu").recoverable);
 }
 
 TEST(CampaignReport, FiguresPerStackFalseAlarmsAndADeterministicJson) {
