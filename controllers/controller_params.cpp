@@ -110,6 +110,8 @@ void validate(const ControllerParams& p) {
   requirePositive(al.still_s, "attitude_land.still_s");
   requireNonNegative(al.measured_vz_blend_s, "attitude_land.measured_vz_blend_s");
   requireNonNegative(al.vz_lookback_s, "attitude_land.vz_lookback_s");
+  requireNonNegative(al.flight_bias_tau_s, "attitude_land.flight_bias_tau_s");
+  requireNonNegative(al.max_learned_bias_m_s2, "attitude_land.max_learned_bias_m_s2");
   if (al.vz_lookback_s > 1.0) {
     throw std::invalid_argument(
         "ControllerParams.attitude_land.vz_lookback_s must be <= 1 s, got " +

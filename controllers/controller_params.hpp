@@ -98,6 +98,15 @@ struct AttitudeLandParams {
   // forward with the accelerometer; from the commanded one when the controller's history (its
   // last 512 updates) holds none or a step without the accelerometer since.
   double vz_lookback_s = 0.5;
+  // In every mode, while the quality vector vouches for the vertical velocity, the controller
+  // learns each accelerometer's vertical bias (HeRO's and the autopilot's) with the same filter
+  // (time constant this, s; 0: not learned), so that a landing that starts without a vouched v_z
+  // integrates an accelerometer it has already calibrated (from the record the lookback takes,
+  // before the failing stream's last window). Uncalibrated, a bias of 0.1 m/s^2 turns a 0.3 m/s
+  // descent into a hover in 3 s, and the landing hovers on its learned hover thrust until it
+  // drifts into the roof. The learned bias is clamped to +-max_learned_bias_m_s2.
+  double flight_bias_tau_s = 2.0;
+  double max_learned_bias_m_s2 = 1.0;
 };
 
 // Open-loop landing (nothing trusted): thrust = hover - m * descent_accel until the descent speed

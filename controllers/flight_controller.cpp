@@ -32,6 +32,7 @@ struct FlightController::Measured {
   bool vertical_velocity_good = false;    // and the quality vector vouches for it
   bool horizontal_velocity_good = false;  // v_body usable and the quality vector vouches for v_xy
   bool accel_ok = false;
+  int accel_source = 0;  // a_world is HeRO's acceleration (0) or the autopilot's (1)
   bool height_ok = false;
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();
@@ -89,6 +90,7 @@ struct FlightController::Measured {
       a_world = R * s.a_body;
     } else {
       accel_ok = a.specific_force_body.allFinite();
+      accel_source = 1;
       a_world = accel_ok ? Eigen::Vector3d(R * a.specific_force_body - Eigen::Vector3d(0.0, 0.0, g))
                          : Eigen::Vector3d::Zero();
     }
@@ -138,6 +140,8 @@ void FlightController::reset() {
   last_vz_cmd_m_s_ = 0.0;
   vz_history_size_ = 0;
   vz_history_next_ = 0;
+  accel_bias_ = {};
+  land_accel_source_ = 0;
   blending_ = false;
   blend_from_thrust_n_ = 0.0;
   blend_start_us_ = 0;
@@ -152,18 +156,42 @@ void FlightController::reset() {
   status_.hover_thrust_n = hover_thrust_n_;
 }
 
+void FlightController::learnAccelBias(AccelBias& b, bool accel_ok, double az_m_s2,
+                                      const Measured& m, double dt_s) {
+  const AttitudeLandParams& p = params_.attitude_land;
+  if (p.flight_bias_tau_s <= 0.0 || !accel_ok || !m.vertical_velocity_good) {
+    b.tracking = false;
+    return;
+  }
+  if (!b.tracking) {
+    b.tracking = true;
+    b.vz_m_s = m.v_world.z();
+    return;
+  }
+  // The landing's filter (critically damped, second order), slower: a failing stream's last
+  // window moves the bias little before the quality goes Bad.
+  const double tau = p.flight_bias_tau_s;
+  b.vz_m_s += (az_m_s2 - b.bias_m_s2) * dt_s;
+  const double residual = m.v_world.z() - b.vz_m_s;
+  b.vz_m_s += std::min(1.0, dt_s / tau) * residual;
+  b.bias_m_s2 = std::clamp(b.bias_m_s2 - residual * dt_s / (4.0 * tau * tau),
+                           -p.max_learned_bias_m_s2, p.max_learned_bias_m_s2);
+}
+
 void FlightController::recordVz(const Measured& m, TimeUs now_us, double dt_s) {
   VzRecord& r = vz_history_[vz_history_next_];
   r.stamp_us = now_us;
   r.good = m.vertical_velocity_good;
   r.vz_m_s = m.vertical_velocity_ok ? m.v_world.z() : 0.0;
   r.accel_ok = m.accel_ok;
-  r.accel_dv_m_s = m.accel_ok ? m.a_world.z() * dt_s : 0.0;
+  r.accel_dv_m_s =
+      m.accel_ok ? (m.a_world.z() - accel_bias_[m.accel_source].bias_m_s2) * dt_s : 0.0;
+  for (std::size_t k = 0; k < accel_bias_.size(); ++k) r.az_bias_m_s2[k] = accel_bias_[k].bias_m_s2;
   vz_history_next_ = (vz_history_next_ + 1) % kVzHistory;
   vz_history_size_ = std::min(vz_history_size_ + 1, kVzHistory);
 }
 
-double FlightController::vouchedVzCarriedForward() const {
+FlightController::Lookback FlightController::vouchedVzCarriedForward() const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double lookback_s = params_.attitude_land.vz_lookback_s;
   // Newest first. The failing window ends at the newest vouched record (a landing may start some
@@ -175,12 +203,13 @@ double FlightController::vouchedVzCarriedForward() const {
     const VzRecord& r = vz_history_[(vz_history_next_ + kVzHistory - 1 - k) % kVzHistory];
     if (r.good && !last_vouched_us) last_vouched_us = r.stamp_us;
     if (r.good && toSeconds(*last_vouched_us - r.stamp_us) >= lookback_s) {
-      return r.vz_m_s + carried_m_s;
+      return {r.vz_m_s + carried_m_s, r.az_bias_m_s2};
     }
-    if (!r.accel_ok) return nan;  // a step the accelerometer cannot carry the velocity over
+    // A step the accelerometer cannot carry the velocity over.
+    if (!r.accel_ok) return {nan, {}};
     carried_m_s += r.accel_dv_m_s;
   }
-  return nan;
+  return {nan, {}};
 }
 
 void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now_us) {
@@ -220,14 +249,19 @@ void FlightController::enterMode(ControlMode mode, const Measured& m, TimeUs now
   // Better than the command (which a vehicle far off its path was not flying): the last vouched
   // vertical velocity from before the failing stream's last window, carried forward with the
   // accelerometer.
-  const double vouched = vouchedVzCarriedForward();
+  // The accelerometer's learned bias comes from the same record (the failing window may have
+  // moved it).
+  const Lookback vouched = vouchedVzCarriedForward();
+  const bool from_lookback = !m.vertical_velocity_good && std::isfinite(vouched.vz_m_s);
   const double vz0 = m.vertical_velocity_good ? last_vz_m_s_
-                     : std::isfinite(vouched) ? vouched
+                     : from_lookback          ? vouched.vz_m_s
                                               : last_vz_cmd_m_s_;
   land_vz_est_m_s_ = vz0;
   land_vz_ref_m_s_ = vz0;
   land_still_s_ = 0.0;
-  land_az_bias_m_s2_ = 0.0;
+  land_accel_source_ = m.accel_source;
+  land_az_bias_m_s2_ =
+      from_lookback ? vouched.az_bias_m_s2[m.accel_source] : accel_bias_[m.accel_source].bias_m_s2;
   land_up_dv_left_m_s_ = std::max(0.0, -params_.attitude_land.descent_speed_m_s - vz0) +
                          params_.attitude_land.max_up_dv_m_s;
   // Nor does the blend into a landing carry on a climb: it starts from the hover thrust at most.
@@ -264,7 +298,18 @@ ControlOutput FlightController::update(const estimation::HeroState& state,
   const bool own_attitude = autopilot.valid;
   own_velocity_valid_ = autopilot.valid && autopilot.velocity_valid && finite(autopilot.v_world);
   if (own_velocity_valid_) own_velocity_world_ = autopilot.v_world;
+  const double hero_az = m.a_world.z();
+  const bool hero_accel_ok = m.accel_ok;
   if (own_attitude) m.useAutopilot(state, autopilot, params_.vehicle.gravity_m_s2);
+  // Both accelerometers learn their bias against the vouched vertical velocity, whichever the
+  // modes fly on now: a landing may have to integrate either.
+  learnAccelBias(accel_bias_[0], hero_accel_ok, hero_az, m, dt_s);
+  if (own_attitude) {
+    const bool ok = autopilot.specific_force_body.allFinite();
+    const double az =
+        ok ? (m.R * autopilot.specific_force_body).z() - params_.vehicle.gravity_m_s2 : 0.0;
+    learnAccelBias(accel_bias_[1], ok, az, m, dt_s);
+  }
   status_.mode = sp.mode;
   status_.saturation = Saturation{};
   status_.input_fault = InputFault::None;
@@ -685,6 +730,11 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
   const bool accel_ok = attitude_ok && m.accel_ok;
   if (!attitude_ok)
     status_.input_fault = m.valid ? InputFault::AttitudeNonFinite : InputFault::StateInvalid;
+  if (accel_ok && m.accel_source != land_accel_source_) {
+    // The other accelerometer took over (HeRO's attitude went Bad): its own bias applies.
+    land_accel_source_ = m.accel_source;
+    land_az_bias_m_s2_ = accel_bias_[m.accel_source].bias_m_s2;
+  }
 
   if (spinning_down_) {
     // On the floor the vertical velocity stays at zero while the thrust goes; in the air (a false

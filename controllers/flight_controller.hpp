@@ -109,7 +109,8 @@ class FlightController {
     double vz_m_s = 0.0;
     bool good = false;
     bool accel_ok = false;
-    double accel_dv_m_s = 0.0;  // a_world.z * dt of the step that ended here
+    double accel_dv_m_s = 0.0;  // (a_world.z - its learned bias) * dt of the step that ended here
+    std::array<double, 2> az_bias_m_s2{};  // the accelerometers' learned biases at this step
   };
   static constexpr std::size_t kVzHistory = 512;  // the last 512 updates: 2 s at 250 Hz
   std::array<VzRecord, kVzHistory> vz_history_{};
@@ -117,9 +118,25 @@ class FlightController {
   void recordVz(const Measured& m, TimeUs now_us, double dt_s);
   // The open-loop landing's brake on the autopilot's dead-reckoned velocity, heading frame.
   Eigen::Vector2d ownBrakeHeading(double yaw_rad) const;
-  // The lookback estimate carried forward to the last recorded step, or NaN when the history
-  // holds no vouched v_z old enough or a step without the accelerometer since it.
-  double vouchedVzCarriedForward() const;
+  // The lookback estimate carried forward to the last recorded step (vz NaN when the history
+  // holds no vouched v_z old enough or a step without the accelerometer since it) and the
+  // accelerometers' biases as learned at the record it starts from.
+  struct Lookback {
+    double vz_m_s = 0.0;
+    std::array<double, 2> az_bias_m_s2{};
+  };
+  Lookback vouchedVzCarriedForward() const;
+
+  // Each accelerometer's vertical bias, learned while the vertical velocity is vouched for
+  // (attitude_land.flight_bias_tau_s): [0] HeRO's, [1] the autopilot's.
+  struct AccelBias {
+    bool tracking = false;
+    double vz_m_s = 0.0;  // the accelerometer-integrated vertical velocity, pulled to the vouched
+    double bias_m_s2 = 0.0;
+  };
+  std::array<AccelBias, 2> accel_bias_{};
+  void learnAccelBias(AccelBias& b, bool accel_ok, double az_m_s2, const Measured& m, double dt_s);
+  int land_accel_source_ = 0;  // whose accelerometer the landing integrates (its bias applies)
 
   // Mode-switch blend.
   double blend_from_thrust_n_ = 0.0;

@@ -472,6 +472,63 @@ TEST(FlightModes,
   EXPECT_LT(blended, 0.4);
 }
 
+TEST(FlightModes,
+     AttitudeLandingWithoutAVerticalVelocityIntegratesAnAccelerometerCalibratedInFlight) {
+  // HeRO's accelerometer reads a vertical bias its filter did not remove. The vehicle hovers 10 s
+  // with a Good vertical velocity, then loses it (attitude alone is left) and lands. Integrated
+  // raw, a bias of -0.15 m/s^2 makes the 0.3 m/s descent look ever faster: within 2 s the landing
+  // is braking a descent the vehicle no longer flies, hovers on its learned hover thrust and
+  // never touches down; +0.15 m/s^2 speeds the descent up into the floor. Learned in flight (and
+  // taken from before the loss), the bias is subtracted and the landing keeps its 0.3 m/s.
+  const auto land = [](double bias_m_s2, double tau_s) {
+    Bench b;
+    ControllerParams p = b.fc.params();
+    p.attitude_land.flight_bias_tau_s = tau_s;
+    b.fc = FlightController(p);
+    b.perceive = [bias_m_s2](const sim::QuadrotorState& q) {
+      estimation::HeroState h = test::heroStateOf(q);
+      h.a_body = q.q_world_body.conjugate() * (q.a_world + Eigen::Vector3d(0.0, 0.0, bias_m_s2));
+      return h;
+    };
+    b.takeOffAndHover(2.0, 10.0);
+    b.perceive = [bias_m_s2](const sim::QuadrotorState& q) {
+      estimation::HeroState h = imuOnly(q, false);
+      h.quality = {false, false, false, false, true};
+      h.a_body = q.q_world_body.conjugate() * (q.a_world + Eigen::Vector3d(0.0, 0.0, bias_m_s2));
+      return h;
+    };
+    const double start_s = toSeconds(b.s.stamp_us);
+    ControlSetpoint sp;
+    sp.mode = ControlMode::AttitudeLand;
+    b.run(sp, 20.0);
+    EXPECT_FALSE(b.s.crash.has_value()) << "bias " << bias_m_s2 << ", tau " << tau_s;
+    struct Landing {
+      bool touched = false;
+      double speed_m_s = 0.0, after_s = 0.0;
+    };
+    if (!b.s.last_touchdown || toSeconds(b.s.last_touchdown->stamp_us) < start_s) return Landing{};
+    return Landing{true, b.s.last_touchdown->vertical_speed_m_s,
+                   toSeconds(b.s.last_touchdown->stamp_us) - start_s};
+  };
+  for (const double bias : {-0.15, 0.15}) {
+    const auto raw = land(bias, 0.0);
+    const auto calibrated = land(bias, 2.0);
+    std::printf(
+        "landing without v_z on a %+.2f m/s^2 accelerometer bias: raw %s %.3f m/s after %.1f s, "
+        "calibrated in flight %.3f m/s after %.1f s\n",
+        bias, raw.touched ? "touched down at" : "never touched down,", raw.speed_m_s, raw.after_s,
+        calibrated.speed_m_s, calibrated.after_s);
+    if (bias < 0.0) {
+      EXPECT_FALSE(raw.touched);
+    } else {
+      EXPECT_GT(raw.speed_m_s, 0.5);
+    }
+    ASSERT_TRUE(calibrated.touched) << bias;
+    EXPECT_LT(calibrated.speed_m_s, 0.4) << bias;
+    EXPECT_LT(calibrated.after_s, 2.0 / 0.3 + 3.0) << bias;
+  }
+}
+
 TEST(FlightModes, AttitudeLandingAfterAPositionJumpStartsFromTheVelocityBeforeIt) {
   // Climbing to 2.5 m, the stream's last window puts the position 1.5 m higher than it is and its
   // velocity 1 m/s lower: the position loop commands a fast descent for 0.1 s, then the stream is
