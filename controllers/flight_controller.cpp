@@ -769,6 +769,15 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
                      thrust_filtered_n_ < (1.0 - p.still_deficit) * hover_thrust_n_;
   land_still_s_ = still ? land_still_s_ + dt_s : 0.0;
   if (signature || land_still_s_ >= p.still_s || (contact.valid && contact.on_ground)) {
+    // The floor's reaction in this step belongs to the vertical velocity (at most the whole
+    // descent: the floor stops it, never reverses it). Left out, the spin-down took a hop off a
+    // rough floor for the fall the floor had stopped, withdrew the touchdown and braked that fall
+    // into a climb. A bump in the air is then read as a floor's too: the landing, withdrawn,
+    // descends that much faster than it believes (AFalseTouchdownInTheAir...).
+    if (accel_ok) {
+      land_vz_est_m_s_ += std::clamp((m.a_world.z() - land_az_bias_m_s2_) * dt_s, 0.0,
+                                     std::max(0.0, -land_vz_est_m_s_));
+    }
     status_.touchdown_detected = true;
     status_.touchdown_us = now_us;
     return startSpinDown(now_us, p.spin_down_s);

@@ -285,5 +285,36 @@ TEST(ExploreRepeatedDust, RetriesAreBoundedAndTheTreeLandsForGood) {
   }
 }
 
+// The larger mine (missions/worlds/deep_mine.yaml, three levels, about 1 km of drifts) in clean
+// air: from the adit 20 m before the level-1 hub the 300 s budget takes the vehicle across the
+// hub and up the ring's west crosscut towards l1_nw; it flies home and lands there.
+TEST(ExploreDeepMine, ExploresTheLevelOneHubAndTheRingFliesHomeAndLandsThere) {
+  const ExploreMission m = loadExploreMission(kDir + "/deep_mine_calm.yaml");
+  const sim::MineWorld world =
+      sim::MineWorld::load(std::string(HERO_SOURCE_DIR) + "/missions/worlds/deep_mine.yaml");
+  ExploreRun run(m, world);
+  run.runToEnd();
+  const ExploreResult r = run.result();
+  EXPECT_FALSE(r.crashed);
+  EXPECT_TRUE(r.landed);
+  EXPECT_EQ(r.tree_status, "SUCCESS");
+  EXPECT_EQ(r.takeoffs, 1);
+  EXPECT_EQ(r.recoveries, 0);
+  EXPECT_EQ(r.frame_breaks, 0u);
+  ASSERT_EQ(spansOf(r, "ExploreGlobal").size(), 1u);
+  EXPECT_GT(r.action_seconds.at("ExploreGlobal"), 200.0);
+  // Past the hub (20 m in) and 50 m up the west crosscut: 68 m from the start, 190 m flown, 4,460
+  // m^3 mapped (seed 1).
+  EXPECT_GT(r.max_distance_from_start_m, 50.0);
+  EXPECT_GT(r.path_length_m, 120.0);
+  EXPECT_GT(r.map_free_m3, 3000.0);
+  EXPECT_GT(r.map_free_true_fraction, 0.85);
+  EXPECT_LT(r.max_position_error_m, 1.0);
+  ASSERT_FALSE(r.touchdowns.empty());
+  const sim::Touchdown& t = r.touchdowns.back();
+  EXPECT_LT(std::hypot(t.p_world.x() - m.sim.start_x_m, t.p_world.y() - m.sim.start_y_m), 1.5);
+  EXPECT_LT(t.vertical_speed_m_s, 0.5);
+}
+
 }  // namespace
 }  // namespace hero::explore

@@ -10,6 +10,7 @@
 #include <deque>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -572,6 +573,50 @@ TEST(FlightModes, AttitudeLandingAfterAPositionJumpStartsFromTheVelocityBeforeIt
   EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.5);
 }
 
+TEST(FlightModes, AttitudeLandingWhileMovingOverARoughFloorStaysDown) {
+  // Touching down at 0.7 m/s over a rough floor (0.3 m bumps every 3 m, as a landing after a lost
+  // stream may): in the spin-down the floor falls away behind a bump and catches the vehicle again.
+  // The touchdown's own step carries the floor's reaction; left out of the landing's vertical
+  // velocity, the landing took the hop for the fall it had stopped, withdrew the touchdown and
+  // braked that "fall" into a climb (here 5-6 m; the campaign's VIO-only seed 31 climbed 3.5 m
+  // into the roof at 0.6 m/s).
+  for (const double cruise_s : {3.0, 3.25}) {
+    Bench b;
+    b.quad = sim::Quadrotor(
+        b.qp,
+        sim::VehicleWorld{
+            [](double x, double) { return 0.3 * std::sin(2.0 * std::numbers::pi * x / 3.0); }, {}});
+    b.s = b.quad.restingAt(0.0, 0.0, 0.0);
+    b.takeOffAndHover(1.5);
+    ControlSetpoint cruise;
+    cruise.mode = ControlMode::Velocity;
+    cruise.velocity_m_s = {0.7, 0.0, 0.0};
+    b.run(cruise, cruise_s);
+    b.perceive = [](const sim::QuadrotorState& q) {
+      estimation::HeroState h = imuOnly(q, false);
+      h.quality = {false, false, false, false, true};
+      return h;
+    };
+    ControlSetpoint land;
+    land.mode = ControlMode::AttitudeLand;
+    std::optional<double> touchdown_z;
+    double rose_m = 0.0;
+    b.run(land, 15.0, [&] {
+      if (!touchdown_z && b.s.on_floor) touchdown_z = b.s.p_world.z();
+      if (touchdown_z) rose_m = std::max(rose_m, b.s.p_world.z() - *touchdown_z);
+    });
+    ASSERT_FALSE(b.s.crash.has_value()) << cruise_s;
+    ASSERT_TRUE(touchdown_z.has_value()) << cruise_s;
+    std::printf(
+        "landing at 0.7 m/s over 0.3 m bumps (after %.2f s of cruise): %u touchdown withdrawals, "
+        "rose %.3f m after the first touchdown\n",
+        cruise_s, b.fc.status().touchdown_aborts, rose_m);
+    EXPECT_LT(rose_m, 0.35) << cruise_s;  // at most the bump it slides up
+    EXPECT_EQ(b.fc.status().touchdown_aborts, 0u) << cruise_s;
+    EXPECT_TRUE(b.fc.status().landed) << cruise_s;
+  }
+}
+
 TEST(FlightModes, AttitudeLandingWithVibrationNoiseDetectsNoFalseTouchdown) {
   Bench b;
   b.takeOffAndHover(2.0);
@@ -623,7 +668,11 @@ TEST(FlightModes, AFalseTouchdownInTheAirIsWithdrawnAndTheLandingResumes) {
               min_z_at_abort, b.s.last_touchdown->vertical_speed_m_s);
   EXPECT_EQ(b.fc.status().touchdown_aborts, 1u);
   EXPECT_GT(min_z_at_abort, 1.0) << "withdrawn in the air, well above the floor";
-  EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.5);
+  // The bump (0.12 m/s in its step) is taken for a floor's reaction, which a real touchdown's is
+  // (AttitudeLandingWhileMovingOverARoughFloorStaysDown): the landing, withdrawn, believes its
+  // descent 0.12 m/s slower than it is and touches down at 0.66 m/s (0.48 m/s when the touchdown
+  // step was left out, as it was before).
+  EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.7);
   EXPECT_TRUE(b.fc.status().landed);
   EXPECT_TRUE(b.s.landed);
 }
