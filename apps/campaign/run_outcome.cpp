@@ -377,11 +377,12 @@ RunOutcome evaluateRun(const RunFiles& files, const CampaignPlan& plan, const Pl
     const bool planned = std::find(std::begin(kPlannedLandings), std::end(kPlannedLandings),
                                    a.name) != std::end(kPlannedLandings);
     if (!landing || planned) continue;
+    // The hardest contact of the landing: a vehicle that touches down sliding may hop off a
+    // bump in its spin-down and hit the floor again, harder.
     FailsafeLanding l{a.action, a.start_s, a.end_s, std::nullopt};
     for (const auto& [t, v] : touchdowns) {
       if (t >= a.start_s && t <= a.end_s + kTouchdownSlackS) {
-        l.touchdown_vertical_speed_m_s = v;
-        break;
+        l.touchdown_vertical_speed_m_s = std::max(l.touchdown_vertical_speed_m_s.value_or(v), v);
       }
     }
     o.failsafe_landings.push_back(l);

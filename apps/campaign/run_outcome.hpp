@@ -16,7 +16,7 @@ namespace hero::campaign {
 struct FailsafeLanding {
   std::string action;  // node type
   double start_s = 0.0, end_s = 0.0;
-  std::optional<double> touchdown_vertical_speed_m_s;  // the first touchdown while it ran
+  std::optional<double> touchdown_vertical_speed_m_s;  // the hardest touchdown while it ran
 };
 
 // How a run's resiliency logic met one applied fault.

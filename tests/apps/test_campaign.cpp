@@ -562,6 +562,20 @@ TEST(CampaignReport, OutcomesOfAHandMadeRun) {
   EXPECT_GT(evaluateRun(unbroken, plan, run, "hand-made").max_good_position_error_m, 3.0);
 }
 
+TEST(CampaignReport, AFailsafeLandingsTouchdownIsItsHardestContact) {
+  // Touched down at 0.31 m/s sliding, hopped off a bump in the spin-down, hit again at 1.07 m/s.
+  const CampaignPlan plan = handMadePlan();
+  RunFiles files = brokenFrameRun();
+  nlohmann::json s = nlohmann::json::parse(files.summary_json);
+  s["touchdowns"].insert(
+      s["touchdowns"].begin() + 1,
+      nlohmann::json{{"t_s", 20.4}, {"vertical_speed_m_s", 1.07}, {"p_world", {0, 0, 0}}});
+  files.summary_json = s.dump();
+  const RunOutcome o = evaluateRun(files, plan, plan.runs[0], "hop");
+  ASSERT_EQ(o.failsafe_landings.size(), 1u);
+  EXPECT_DOUBLE_EQ(*o.failsafe_landings[0].touchdown_vertical_speed_m_s, 1.07);
+}
+
 TEST(CampaignReport, AFaultIsUnrecoverableWhenEveryStreamOfTheStackIsBlindTogetherTooLong) {
   CampaignPlan plan =
       handMadePlan(with("probability: 0.5\n    streams", "probability: 0.0\n    streams"));
