@@ -20,6 +20,21 @@ Eigen::Vector2d headingToWorld(double yaw_rad, double x, double y) {
   return {c * x - s * y, s * x + c * y};
 }
 
+// The world acceleration an accelerometer's specific force means at attitude R.
+Eigen::Vector3d accelerationWorld(const Eigen::Matrix3d& R, const Eigen::Vector3d& f_body,
+                                  double g) {
+  return R * f_body - Eigen::Vector3d(0.0, 0.0, g);
+}
+
+// One step of a critically damped second-order complementary filter: the vouched vertical
+// velocity pulls the accelerometer-integrated one, vz (gain 1/tau), and the residual teaches the
+// accelerometer's bias (gain 1/(4 tau^2)). Returns the bias's change.
+double pullToVouched(double vouched_m_s, double tau_s, double dt_s, double& vz_m_s) {
+  const double residual = vouched_m_s - vz_m_s;
+  vz_m_s += std::min(1.0, dt_s / tau_s) * residual;
+  return -residual * dt_s / (4.0 * tau_s * tau_s);
+}
+
 }  // namespace
 
 // The state fields one step uses, checked once and turned into world axes.
@@ -91,8 +106,7 @@ struct FlightController::Measured {
     } else {
       accel_ok = a.specific_force_body.allFinite();
       accel_source = 1;
-      a_world = accel_ok ? Eigen::Vector3d(R * a.specific_force_body - Eigen::Vector3d(0.0, 0.0, g))
-                         : Eigen::Vector3d::Zero();
+      a_world = accel_ok ? accelerationWorld(R, a.specific_force_body, g) : Eigen::Vector3d::Zero();
     }
   }
 
@@ -168,14 +182,11 @@ void FlightController::learnAccelBias(AccelBias& b, bool accel_ok, double az_m_s
     b.vz_m_s = m.v_world.z();
     return;
   }
-  // The landing's filter (critically damped, second order), slower: a failing stream's last
-  // window moves the bias little before the quality goes Bad.
-  const double tau = p.flight_bias_tau_s;
+  // The landing's filter, slower: a failing stream's last window moves the bias little before the
+  // quality goes Bad.
   b.vz_m_s += (az_m_s2 - b.bias_m_s2) * dt_s;
-  const double residual = m.v_world.z() - b.vz_m_s;
-  b.vz_m_s += std::min(1.0, dt_s / tau) * residual;
-  b.bias_m_s2 = std::clamp(b.bias_m_s2 - residual * dt_s / (4.0 * tau * tau),
-                           -p.max_learned_bias_m_s2, p.max_learned_bias_m_s2);
+  const double change = pullToVouched(m.v_world.z(), p.flight_bias_tau_s, dt_s, b.vz_m_s);
+  b.bias_m_s2 = std::clamp(b.bias_m_s2 + change, -p.max_learned_bias_m_s2, p.max_learned_bias_m_s2);
 }
 
 void FlightController::recordVz(const Measured& m, TimeUs now_us, double dt_s) {
@@ -307,7 +318,8 @@ ControlOutput FlightController::update(const estimation::HeroState& state,
   if (own_attitude) {
     const bool ok = autopilot.specific_force_body.allFinite();
     const double az =
-        ok ? (m.R * autopilot.specific_force_body).z() - params_.vehicle.gravity_m_s2 : 0.0;
+        ok ? accelerationWorld(m.R, autopilot.specific_force_body, params_.vehicle.gravity_m_s2).z()
+           : 0.0;
     learnAccelBias(accel_bias_[1], ok, az, m, dt_s);
   }
   status_.mode = sp.mode;
@@ -797,12 +809,9 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
   land_vz_est_m_s_ =
       accel_ok ? land_vz_est_m_s_ + (m.a_world.z() - land_az_bias_m_s2_) * dt_s : land_vz_ref_m_s_;
   if (m.vertical_velocity_good && p.measured_vz_blend_s > 0.0) {
-    // Second-order complementary filter, critically damped: the residual pulls the estimate
-    // (gain 1/tau) and learns the accelerometer's bias (gain 1/(4 tau^2)).
-    const double residual = m.v_world.z() - land_vz_est_m_s_;
-    const double tau = p.measured_vz_blend_s;
-    land_vz_est_m_s_ += std::min(1.0, dt_s / tau) * residual;
-    if (accel_ok) land_az_bias_m_s2_ -= residual * dt_s / (4.0 * tau * tau);
+    const double change =
+        pullToVouched(m.v_world.z(), p.measured_vz_blend_s, dt_s, land_vz_est_m_s_);
+    if (accel_ok) land_az_bias_m_s2_ += change;
   }
   status_.velocity_error_m_s.z() = land_vz_ref_m_s_ - land_vz_est_m_s_;
 

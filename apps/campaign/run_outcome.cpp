@@ -239,9 +239,7 @@ bool upAt(const std::vector<EventRow>& events, const std::string& stream, double
   return up;
 }
 
-// The intervals [from, to] (s) in which every stream of the stack was expected blind at once,
-// from the applied faults the vehicle met (onset to the fault's end).
-using Interval = std::pair<double, double>;
+using Interval = std::pair<double, double>;  // [from, to], s
 
 // The union of intervals, as disjoint intervals in time order (touching ones joined).
 std::vector<Interval> merged(std::vector<Interval> v) {
@@ -257,6 +255,9 @@ std::vector<Interval> merged(std::vector<Interval> v) {
   return out;
 }
 
+// The intervals in which every stream of the stack was expected blind at once, from the applied
+// faults the vehicle met (onset to the fault's end, or to its leaving a regional fault's region):
+// longer than kMaxUntrackedS, the run is not recoverable.
 void judgeRecoverable(RunOutcome& o, const PlannedRun& run, const Stack& stack) {
   std::vector<Interval> all_blind = {{-1e300, 1e300}};
   for (const std::string& s : stack.streams) {
