@@ -71,8 +71,10 @@ struct AttitudeLandParams {
   double touchdown_dv_m_s = 0.12;
   double touchdown_window_s = 0.1;
   double spin_down_s = 0.5;  // after touchdown: thrust ramps to zero, then motors off
-  // During the spin-down the accelerometer-integrated vertical velocity must stay near zero (the
-  // floor holds the vehicle); falling faster than descent_speed + this withdraws the touchdown.
+  // During the spin-down the accelerometer-integrated vertical velocity must stay where the
+  // touchdown left it (near zero: the floor holds the vehicle); falling this much faster withdraws
+  // the touchdown, and the thrust comes back at once (the floor fell away: a step off which a
+  // vehicle touching down sliding drops, or a false touchdown in the air).
   double touchdown_abort_dv_m_s = 0.3;
   // The landing never makes the vehicle climb: upward acceleration (thrust above the learned
   // hover thrust) is allowed only to brake a descent faster than descent_speed_m_s that a Good

@@ -163,6 +163,7 @@ void FlightController::reset() {
   land_az_bias_m_s2_ = 0.0;
   land_vz_ref_m_s_ = 0.0;
   spinning_down_ = false;
+  land_vz_touchdown_m_s_ = 0.0;
   spin_down_start_us_ = 0;
   spin_down_from_n_ = 0.0;
   bad_input_ = false;
@@ -749,11 +750,12 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
   }
 
   if (spinning_down_) {
-    // On the floor the vertical velocity stays at zero while the thrust goes; in the air (a false
-    // touchdown) the vehicle falls with it: withdraw the touchdown and resume the descent.
+    // On the floor the vertical velocity stays where the touchdown left it while the thrust goes;
+    // where the floor falls away (a step the vehicle slid off, or a false touchdown in the air)
+    // the vehicle falls with it: withdraw the touchdown and resume the descent.
     if (!accel_ok) return spinDown(now_us, p.spin_down_s);
     land_vz_est_m_s_ += (m.a_world.z() - land_az_bias_m_s2_) * dt_s;
-    if (land_vz_est_m_s_ >= -(p.descent_speed_m_s + p.touchdown_abort_dv_m_s)) {
+    if (land_vz_est_m_s_ >= std::min(0.0, land_vz_touchdown_m_s_) - p.touchdown_abort_dv_m_s) {
       return spinDown(now_us, p.spin_down_s);
     }
     spinning_down_ = false;
@@ -766,9 +768,9 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
     // accelerometer bias would have it brake for ever, into a climb).
     land_up_dv_left_m_s_ =
         std::max(0.0, -p.descent_speed_m_s - land_vz_est_m_s_) + 3.0 * p.max_up_dv_m_s;
-    blending_ = true;
-    blend_from_thrust_n_ = last_thrust_n_;
-    blend_start_us_ = now_us;
+    // No blend from the spun-down thrust: every step of it the vehicle falls faster (off a 0.1 m
+    // step a 0.2 s blend still hit the lower floor at 0.9 m/s).
+    blending_ = false;
   }
 
   // Touchdown: the floor's reaction in the accelerometer, or the integrator's contact flag.
@@ -790,6 +792,7 @@ ControlOutput FlightController::runAttitudeLand(const Measured& m, const Control
       land_vz_est_m_s_ += std::clamp((m.a_world.z() - land_az_bias_m_s2_) * dt_s, 0.0,
                                      std::max(0.0, -land_vz_est_m_s_));
     }
+    land_vz_touchdown_m_s_ = land_vz_est_m_s_;
     status_.touchdown_detected = true;
     status_.touchdown_us = now_us;
     return startSpinDown(now_us, p.spin_down_s);

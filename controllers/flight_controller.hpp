@@ -150,6 +150,7 @@ class FlightController {
   double land_up_dv_left_m_s_ = 0.0;  // upward velocity change the landing may still command
   double land_still_s_ = 0.0;         // not descending on less than hover thrust for this long
   bool spinning_down_ = false;
+  double land_vz_touchdown_m_s_ = 0.0;  // the landing's v_z once the touchdown's step was in it
   TimeUs spin_down_start_us_ = 0;
   double spin_down_from_n_ = 0.0;
 

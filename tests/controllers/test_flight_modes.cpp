@@ -601,19 +601,71 @@ TEST(FlightModes, AttitudeLandingWhileMovingOverARoughFloorStaysDown) {
     land.mode = ControlMode::AttitudeLand;
     std::optional<double> touchdown_z;
     double rose_m = 0.0;
+    double hardest = 0.0;  // of every contact
     b.run(land, 15.0, [&] {
       if (!touchdown_z && b.s.on_floor) touchdown_z = b.s.p_world.z();
       if (touchdown_z) rose_m = std::max(rose_m, b.s.p_world.z() - *touchdown_z);
+      if (b.s.last_touchdown) hardest = std::max(hardest, b.s.last_touchdown->vertical_speed_m_s);
     });
     ASSERT_FALSE(b.s.crash.has_value()) << cruise_s;
     ASSERT_TRUE(touchdown_z.has_value()) << cruise_s;
     std::printf(
         "landing at 0.7 m/s over 0.3 m bumps (after %.2f s of cruise): %u touchdown withdrawals, "
-        "rose %.3f m after the first touchdown\n",
-        cruise_s, b.fc.status().touchdown_aborts, rose_m);
+        "rose %.3f m after the first touchdown, hardest contact %.3f m/s\n",
+        cruise_s, b.fc.status().touchdown_aborts, rose_m, hardest);
     EXPECT_LT(rose_m, 0.35) << cruise_s;  // at most the bump it slides up
-    EXPECT_EQ(b.fc.status().touchdown_aborts, 0u) << cruise_s;
+    // Sliding down a bump's far side (up to 0.4 m/s down) the floor falls away faster than the
+    // touchdown left the landing: the touchdown is withdrawn and made again lower down, softly.
+    EXPECT_LT(hardest, 0.5) << cruise_s;
     EXPECT_TRUE(b.fc.status().landed) << cruise_s;
+  }
+}
+
+// A blind landing drifts (HeRO's attitude 1 deg off level: the vehicle accelerates at ~0.17
+// m/s^2 and touches down sliding at ~0.5 m/s), and the floor drops one voxel (0.1 m) just past
+// the touchdown, as a mine's voxel floor does. The campaign's HeRO seed 59 touched down at 0.33
+// m/s, slid 0.13 m off such a step in the spin-down and hit the lower floor at 1.07 m/s. Every
+// contact of the landing stays below 0.5 m/s, wherever the step is.
+TEST(FlightModes, AttitudeLandingSlidingOffAVoxelStepTouchesDownSoftly) {
+  const auto land = [](double step_x, double* touchdown_x) {
+    Bench b;
+    b.quad = sim::Quadrotor(
+        b.qp,
+        sim::VehicleWorld{[step_x](double x, double) { return x < step_x ? 0.0 : -0.1; }, {}});
+    b.s = b.quad.restingAt(0.0, 0.0, 0.0);
+    b.takeOffAndHover(1.0, 2.0);
+    b.perceive = [](const sim::QuadrotorState& q) {
+      estimation::HeroState h = imuOnly(q, false);
+      h.q_world_body = q.q_world_body *
+                       Eigen::AngleAxisd(-1.0 * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY());
+      h.quality = {false, false, false, false, true};
+      return h;
+    };
+    ControlSetpoint sp;
+    sp.mode = ControlMode::AttitudeLand;
+    double hardest = 0.0;
+    TimeUs last_stamp = -1;
+    b.run(sp, 15.0, [&] {
+      if (b.s.last_touchdown && b.s.last_touchdown->stamp_us != last_stamp) {
+        last_stamp = b.s.last_touchdown->stamp_us;
+        if (touchdown_x && *touchdown_x == 0.0) *touchdown_x = b.s.p_world.x();
+        hardest = std::max(hardest, b.s.last_touchdown->vertical_speed_m_s);
+      }
+    });
+    EXPECT_FALSE(b.s.crash.has_value());
+    EXPECT_TRUE(b.fc.status().landed);
+    return hardest;
+  };
+  double touchdown_x = 0.0;
+  const double flat = land(1e9, &touchdown_x);
+  std::printf("drifting attitude landing on a flat floor: touchdown at x=%.3f m, %.3f m/s\n",
+              touchdown_x, flat);
+  ASSERT_GT(touchdown_x, 0.5) << "the landing drifts";
+  for (const double ahead : {0.02, 0.05, 0.08, 0.11, 0.14, 0.17, 0.2, 0.25, 0.3}) {
+    const double hardest = land(touchdown_x + ahead, nullptr);
+    std::printf("  a 0.1 m step down %.2f m past the touchdown: hardest contact %.3f m/s\n", ahead,
+                hardest);
+    EXPECT_LT(hardest, 0.5) << ahead;
   }
 }
 
@@ -641,6 +693,7 @@ TEST(FlightModes, AttitudeLandingWithVibrationNoiseDetectsNoFalseTouchdown) {
   EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.5);
   EXPECT_GE(delay_s, 0.0) << "a false touchdown in the air";
   EXPECT_LT(delay_s, 0.1);
+  EXPECT_EQ(b.fc.status().touchdown_aborts, 0u) << "the vibration in the spin-down is no fall";
   EXPECT_TRUE(b.fc.status().landed);
 }
 
@@ -670,9 +723,11 @@ TEST(FlightModes, AFalseTouchdownInTheAirIsWithdrawnAndTheLandingResumes) {
   EXPECT_GT(min_z_at_abort, 1.0) << "withdrawn in the air, well above the floor";
   // The bump (0.12 m/s in its step) is taken for a floor's reaction, which a real touchdown's is
   // (AttitudeLandingWhileMovingOverARoughFloorStaysDown): the landing, withdrawn, believes its
-  // descent 0.12 m/s slower than it is and touches down at 0.66 m/s (0.48 m/s when the touchdown
-  // step was left out, as it was before).
-  EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.7);
+  // descent 0.12 m/s slower than it is. Withdrawn once it falls 0.3 m/s faster than the touchdown
+  // left it, with the thrust back at once, it touches down at 0.40 m/s (0.66 m/s when the
+  // withdrawal waited for a fall 0.3 m/s faster than the descent speed and blended the thrust
+  // back over 0.2 s).
+  EXPECT_LT(b.s.last_touchdown->vertical_speed_m_s, 0.5);
   EXPECT_TRUE(b.fc.status().landed);
   EXPECT_TRUE(b.s.landed);
 }
