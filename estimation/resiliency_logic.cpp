@@ -537,6 +537,12 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
   if (chosen != m.selected) {
     const std::string from =
         m.selected >= 0 ? m.cfg.streams[static_cast<std::size_t>(m.selected)].name : "none";
+    if (m.selected >= 0 && m.cfg.imu.enabled && m.cfg.imu.bias_rollback_s > 0.0 &&
+        m.streams[static_cast<std::size_t>(m.selected)].sup.state() != StreamState::Healthy) {
+      // The filter fused the failed stream's last window through the output: its biases go back
+      // to before it.
+      m.filter.restoreBiases(now_us - static_cast<TimeUs>(m.cfg.imu.bias_rollback_s * 1e6));
+    }
     // Selected after a time without any stream: the output is still the dead-reckoned one, and
     // whether the frame broke is only known at the stream's first output (emitOutput).
     if (m.selected < 0 && chosen >= 0) m.awaiting_output = true;

@@ -317,6 +317,7 @@ ResiliencyConfig parseResiliencyConfig(const YAML::Node& root, const std::string
       k.number("nominal_rate_hz", c.imu.nominal_rate_hz, 1.0, 1e5);
       k.number("gyro_saturation_rad_s", c.imu.gyro_saturation_rad_s, 0.0, kBig);
       k.number("accel_saturation_m_s2", c.imu.accel_saturation_m_s2, 0.0, kBig);
+      k.number("bias_rollback_s", c.imu.bias_rollback_s, 0.0, 6.0);
       k.section("rate", [&](MapReader& q) { parseRate(q, c.imu.rate); });
       if (const YAML::Node n = k.get("sources")) {
         if (!n.IsSequence() || n.size() == 0 || n.size() > kMaxImuSources) {

@@ -140,6 +140,9 @@ struct ImuThresholds {
   // Time constant of the running estimate of each pair's bias difference, which the IMU filter's
   // bias estimates move by when HeRO changes IMU.
   double offset_time_constant_s = 2.0;
+  // When the selected stream fails, the IMU filter's bias estimates go back to what they were
+  // this long before (0: kept as they are): the failing stream's last window pulled them.
+  double bias_rollback_s = 2.0;
 };
 inline constexpr std::size_t kMaxImuSources = 4;
 

@@ -21,6 +21,7 @@
 // No heap allocation in addImu/updatePose. Not thread-safe: one owner calls it.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -144,6 +145,16 @@ class PoseImuFilter {
   void changeImu(const Eigen::Vector3d& gyro_bias_delta_rad_s,
                  const Eigen::Vector3d& accel_bias_delta_m_s2);
 
+  // The bias estimates go back to what they were at or before stamp_us (the newest of the
+  // snapshots taken every kBiasSnapshotPeriodS of fused poses, kBiasSnapshots kept; the oldest
+  // when none is that old). For a pose source that turned out to have failed: its last window
+  // pulled the biases with it (a VIO pulled the z accelerometer bias by 0.06 m/s^2 in the second
+  // before its failure was detected, and an attitude landing integrating that descended ever
+  // faster). False, with no change, when no snapshot exists.
+  bool restoreBiases(TimeUs stamp_us);
+  static constexpr double kBiasSnapshotPeriodS = 0.1;
+  static constexpr std::size_t kBiasSnapshots = 64;
+
  private:
   void propagate(TimeUs stamp_us, const Eigen::Vector3d& gyro_rad_s,
                  const Eigen::Vector3d& accel_m_s2);
@@ -228,6 +239,14 @@ class PoseImuFilter {
   std::string_view rejection_;
   RingBuffer<HistoryEntry> history_;
   std::vector<HistoryEntry> replay_;  // capacity reserved at construction
+  struct BiasSnapshot {
+    TimeUs stamp_us = 0;
+    Eigen::Vector3d ba = Eigen::Vector3d::Zero();
+    Eigen::Vector3d bg = Eigen::Vector3d::Zero();
+  };
+  std::array<BiasSnapshot, kBiasSnapshots> bias_snapshots_{};
+  std::size_t bias_snapshot_next_ = 0;
+  std::size_t bias_snapshot_count_ = 0;
 };
 
 }  // namespace hero::estimation

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
+#include <utility>
 
 #include "estimation/resiliency_logic.hpp"
 
@@ -25,12 +27,14 @@ constexpr double kGravity = 9.81;
 const Eigen::Vector3d kRestPosition(1.0, 2.0, 1.0);
 
 struct Rig {
-  Rig(bool with_flow, bool imu_rate_output) : logic(config(with_flow, imu_rate_output)) {
+  Rig(bool with_flow, bool imu_rate_output,
+      double bias_rollback_s = ImuThresholds{}.bias_rollback_s)
+      : logic(config(with_flow, imu_rate_output, bias_rollback_s)) {
     vio = logic.streamIndex("vio");
     flow = logic.streamIndex("flow");
   }
 
-  static ResiliencyConfig config(bool with_flow, bool imu_rate_output) {
+  static ResiliencyConfig config(bool with_flow, bool imu_rate_output, double bias_rollback_s) {
     ResiliencyConfig c;
     StreamConfig vio;
     vio.name = "vio";
@@ -47,6 +51,7 @@ struct Rig {
       c.streams.push_back(flow);
     }
     c.imu.enabled = true;
+    c.imu.bias_rollback_s = bias_rollback_s;
     c.imu_rate_output = imu_rate_output;
     return c;
   }
@@ -67,6 +72,11 @@ struct Rig {
         s.fields = kPosition | kAttitude | kBodyVelocity | kAngularRate;
         s.p_world = vio_origin + kRestPosition + vio_velocity * hero::toSeconds(t_us);
         s.v_body = vio_velocity;  // level, heading along x: body = world
+        if (vio_error) {
+          const auto [dp, dv] = vio_error(t_us);
+          s.p_world += dp;
+          s.v_body += dv;
+        }
         s.reset_counter = vio_reset_counter;
         logic.addOdometry(vio, s);
       }
@@ -118,6 +128,8 @@ struct Rig {
   Eigen::Vector3d vio_velocity = Eigen::Vector3d::Zero();  // world, constant
   Eigen::Vector3d flow_v_body = Eigen::Vector3d::Zero();
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
+  // A failing vio's error (position, velocity) at a time, when set.
+  std::function<std::pair<Eigen::Vector3d, Eigen::Vector3d>(TimeUs)> vio_error;
   HeroState last_good;  // the last state with p Good
   HeroState at_loss;    // last_good when vio went Bad
 };
@@ -195,6 +207,43 @@ TEST(ResiliencyDeadReckoning, WithoutAVelocitySourceTheLastVelocityDecaysInstead
   RecordProperty("moved_x_m", std::to_string(moved.x()));
   EXPECT_NEAR(moved.x(), 2.0, 0.3);  // 1 m/s x 2 s x (1 - e^-5)
   EXPECT_LT(st.v_body.norm(), 0.05);
+}
+
+TEST(ResiliencyDeadReckoning, AFailedStreamsLastWindowDoesNotStayInTheImuBiases) {
+  // Standing still on an accelerometer with a +0.08 m/s^2 z bias, which the filter learns from
+  // vio. Then vio fails slowly: for 1 s it reports the vehicle sinking at 0.3 m/s^2, then it stops
+  // (a rate gap fails it). The filter explains that sinking with its z accelerometer bias; kept,
+  // the output's vertical acceleration reads that error from then on, and an attitude landing
+  // integrating it descends ever faster (the campaign's VIO-only seed 11 touched down at 0.66 m/s,
+  // seed 15 crashed). With the biases rolled back (imu.bias_rollback_s) it reads the vehicle's.
+  for (const double rollback_s : {0.0, 2.0}) {
+    Rig rig(/*with_flow=*/false, /*imu_rate_output=*/false, rollback_s);
+    rig.accel_bias = Eigen::Vector3d(0.0, 0.0, 0.08);
+    rig.run(8'000'000);
+    ASSERT_EQ(rig.logic.state().selected, rig.vio);
+    const double before = rig.logic.state().a_body.z();
+    constexpr TimeUs kSinkFromUs = 8'000'000;
+    rig.vio_error = [](TimeUs t) {
+      const double s = hero::toSeconds(t - kSinkFromUs);
+      return std::pair(Eigen::Vector3d(0, 0, -0.15 * s * s), Eigen::Vector3d(0, 0, -0.3 * s));
+    };
+    rig.run(9'000'000);
+    rig.vio_publishing = false;
+    rig.run(11'000'000);
+    const HeroState& st = rig.logic.state();
+    ASSERT_EQ(st.selected, -1) << "vio failed";
+    ASSERT_TRUE(st.quality.att);
+    std::printf(
+        "rollback %.1f s: vertical acceleration at rest %.4f m/s^2 before vio failed, %.4f "
+        "after\n",
+        rollback_s, before, st.a_body.z());
+    EXPECT_LT(std::abs(before), 0.02);
+    if (rollback_s > 0.0) {
+      EXPECT_LT(std::abs(st.a_body.z()), 0.02);
+    } else {
+      EXPECT_GT(std::abs(st.a_body.z()), 0.05) << "the failing window moved the bias";
+    }
+  }
 }
 
 TEST(ResiliencyDeadReckoning, AtRestOnTheGroundThePositionIsPinned) {
