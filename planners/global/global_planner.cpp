@@ -172,6 +172,10 @@ void requireRange(double v, double lo, double hi, bool lo_open, const std::strin
 
 void validate(const GlobalPlannerParams& params) {
   requireRange(params.time_budget_s, 0.0, 60.0, true, "time_budget_s", "in (0, 60] s");
+  if (params.max_iterations > 1'000'000'000) {
+    throw std::invalid_argument("GlobalPlannerParams.max_iterations must be in [0, 1e9], got " +
+                                std::to_string(params.max_iterations));
+  }
   requireRange(params.validity_resolution_m, 0.0, 1e3, true, "validity_resolution_m",
                "finite and > 0 m");
   requireRange(params.range_m, 0.0, 1e6, true, "range_m", "finite and > 0 m");
@@ -324,11 +328,24 @@ GlobalPlan GlobalPlanner::planFrom(const maps::CollisionWorld& world, const Eige
   planner->setProblemDefinition(pdef);
   planner->setup();
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-  planner->solve(
-      ob::timedPlannerTerminationCondition(std::max(params_.time_budget_s - elapsed, 0.0)));
+  // The iteration cap ends the search the same way on any machine and under any load; the
+  // wall-time budget is the real-time safety limit behind it.
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                         std::max(params_.time_budget_s - elapsed, 0.0)));
+  bool out_of_time = false;
+  planner->solve(ob::PlannerTerminationCondition([&] {
+    ++result.iterations;
+    if (params_.max_iterations > 0 && result.iterations > params_.max_iterations) return true;
+    out_of_time = Clock::now() >= deadline;
+    return out_of_time;
+  }));
   if (!pdef->hasExactSolution()) {
-    return finish(PlanStatus::NoPath,
-                  "no path found within " + std::to_string(params_.time_budget_s) + " s");
+    return finish(
+        PlanStatus::NoPath,
+        out_of_time
+            ? "no path found within " + std::to_string(params_.time_budget_s) + " s (time budget)"
+            : "no path found within " + std::to_string(params_.max_iterations) + " iterations");
   }
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   const std::vector<Eigen::Vector3d> raw = waypointsOf(*path);

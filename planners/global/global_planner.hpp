@@ -9,13 +9,16 @@
 // is not stepped over at mine scale.
 //
 // Determinism: the default planner (RRTConnect + simplification) gives the same path for the same
-// world, start, goal and seed whenever it finishes inside its time budget: its sampler and the
-// simplifier draw from generators seeded per plan with `seed` (OMPL's process-wide seed is not
-// relied on; see the doc). InformedRRTstar and BITstar improve their path until the budget runs
-// out, so their result depends on the machine's speed.
+// world, start, goal and seed whenever max_iterations ends a search before time_budget_s does: its
+// sampler and the simplifier draw from generators seeded per plan with `seed` (OMPL's process-wide
+// seed is not relied on; see the doc), and a search that finds nothing stops after a count of
+// iterations, not of seconds. The default count is about 0.1-0.2 s of RRTConnect on one core and
+// 30 times what the hardest plan of the deep_mine_calm mission took (687), so the outcome does not
+// depend on the machine's load. InformedRRTstar and BITstar improve their path until the count (or
+// the time) runs out.
 //
 // Time: plan() spends at most about time_budget_s of wall time (planning, then simplification in
-// what is left). This is the one place that reads a clock: planning is an anytime computation.
+// what is left): the real-time safety limit. This is the one place that reads a clock.
 //
 // Thread-safety: plan() is const and builds its own OMPL problem per call; concurrent calls are
 // safe. OMPL headers stay in global_planner.cpp.
@@ -40,7 +43,9 @@ enum class GlobalAlgorithm {
 
 struct GlobalPlannerParams {
   GlobalAlgorithm algorithm = GlobalAlgorithm::RRTConnect;
-  double time_budget_s = 0.5;          // wall time for planning + simplification, (0, 60]
+  double time_budget_s = 0.5;  // wall time for planning + simplification, (0, 60]
+  // The search's iterations (termination checks), in [0, 1e9]; 0: the wall time alone.
+  std::uint64_t max_iterations = 20'000;
   double validity_resolution_m = 0.1;  // longest unchecked step along a motion, > 0
   // Longest tree edge of the RRT family (RRTConnect, InformedRRTstar), > 0. Short edges grow
   // along tunnels and through doors; long ones mostly end in rock (docs/global_planner.md has the
@@ -81,6 +86,7 @@ struct GlobalPlan {
   std::vector<double> yaw_rad;
   double length_m = 0.0;
   double planning_time_s = 0.0;  // wall time of the whole plan() call
+  std::uint64_t iterations = 0;  // the planner's termination checks (about one per iteration)
 };
 
 class GlobalPlanner {

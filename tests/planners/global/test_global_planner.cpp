@@ -5,6 +5,7 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -159,11 +160,43 @@ TEST(GlobalPlanner, AnUnreachableGoalEndsAsNoPathWithinTheBudget) {
   ASSERT_TRUE(world.stateFree(pocket));
   GlobalPlannerParams params;
   params.time_budget_s = 0.2;
+  params.max_iterations = 0;  // the wall time alone
   const GlobalPlan plan = GlobalPlanner(params).plan(world, kStart, pocket);
   EXPECT_EQ(plan.status, PlanStatus::NoPath);
-  EXPECT_FALSE(plan.reason.empty());
+  EXPECT_NE(plan.reason.find("time budget"), std::string::npos) << plan.reason;
   // The budget is honoured (generously: this checks the stop, not the speed).
   EXPECT_LT(plan.planning_time_s, params.time_budget_s + 1.0);
+}
+
+TEST(GlobalPlanner, AnUnreachableGoalEndsAfterTheSameIterationsWhateverTheClock) {
+  // The same sealed pocket: with a generous wall time the search stops after max_iterations, the
+  // same count on a fast machine and on a loaded one (a campaign's runs under GNU parallel and
+  // under `hero campaign -j 2` must plan alike).
+  auto tree = std::make_shared<octomap::OcTree>(*tunnelMap());
+  addBox(*tree, {10.0, 6.0, 0.0}, {14.0, 10.0, 3.0}, false);
+  tree->updateInnerOccupancy();
+  const maps::CollisionWorld world(tree, {});
+  GlobalPlannerParams params;
+  params.time_budget_s = 60.0;
+  params.max_iterations = 3'000;
+  const GlobalPlan a = GlobalPlanner(params).plan(world, kStart, {12.0, 8.0, 1.5});
+  const GlobalPlan b = GlobalPlanner(params).plan(world, kStart, {12.0, 8.0, 1.5});
+  EXPECT_EQ(a.status, PlanStatus::NoPath);
+  EXPECT_EQ(a.reason, "no path found within 3000 iterations");
+  EXPECT_EQ(a.iterations, 3'001u);
+  EXPECT_EQ(b.iterations, a.iterations);
+  EXPECT_LT(a.planning_time_s, 30.0);
+}
+
+TEST(GlobalPlanner, ARealPlanNeedsFarFewerIterationsThanTheCap) {
+  const maps::CollisionWorld world(tunnelMap(), {});
+  const GlobalPlan plan = GlobalPlanner().plan(world, kStart, kGoalPastBend);
+  ASSERT_EQ(plan.status, PlanStatus::Solved);
+  std::printf("around the bend: %llu iterations (cap %llu)\n",
+              static_cast<unsigned long long>(plan.iterations),
+              static_cast<unsigned long long>(GlobalPlannerParams{}.max_iterations));
+  EXPECT_GT(plan.iterations, 0u);
+  EXPECT_LT(plan.iterations * 10, GlobalPlannerParams{}.max_iterations);
 }
 
 TEST(GlobalPlanner, InvalidStartsAndGoalsAreReportedAsSuch) {
@@ -264,6 +297,9 @@ TEST(GlobalPlanner, InvalidParametersAreRejectedByName) {
   GlobalPlannerParams p;
   p.time_budget_s = 0.0;
   expectMessage(p, "time_budget_s");
+  p = {};
+  p.max_iterations = 2'000'000'000;
+  expectMessage(p, "max_iterations");
   p = {};
   p.validity_resolution_m = -0.1;
   expectMessage(p, "validity_resolution_m");
