@@ -345,26 +345,20 @@ void PoseImuFilter::fusePose(TimeUs stamp_us, const Eigen::Vector3d& p_odom,
   P_ = (IKH * P_ * IKH.transpose() + K * in.R * K.transpose()).eval();
   inject(K * in.r);
   out_.last_pose_stamp_us = std::max(out_.last_pose_stamp_us, stamp_us);
-  const BiasSnapshot& newest =
-      bias_snapshots_[(bias_snapshot_next_ + kBiasSnapshots - 1) % kBiasSnapshots];
-  if (bias_snapshot_count_ == 0 || toSeconds(stamp_us - newest.stamp_us) >= kBiasSnapshotPeriodS) {
-    bias_snapshots_[bias_snapshot_next_] = BiasSnapshot{stamp_us, ba_, bg_};
-    bias_snapshot_next_ = (bias_snapshot_next_ + 1) % kBiasSnapshots;
-    bias_snapshot_count_ = std::min(bias_snapshot_count_ + 1, kBiasSnapshots);
+  if (bias_snapshots_.empty() ||
+      toSeconds(stamp_us - bias_snapshots_.back().stamp_us) >= kBiasSnapshotPeriodS) {
+    bias_snapshots_.push(BiasSnapshot{stamp_us, ba_, bg_});
   }
   refreshOutput();
 }
 
 bool PoseImuFilter::restoreBiases(TimeUs stamp_us) {
-  if (bias_snapshot_count_ == 0) return false;
+  if (bias_snapshots_.empty()) return false;
   // Newest first; the oldest kept when none is old enough.
-  const BiasSnapshot* chosen = nullptr;
-  for (std::size_t k = 1; k <= bias_snapshot_count_; ++k) {
-    chosen = &bias_snapshots_[(bias_snapshot_next_ + kBiasSnapshots - k) % kBiasSnapshots];
-    if (chosen->stamp_us <= stamp_us) break;
-  }
-  ba_ = chosen->ba;
-  bg_ = chosen->bg;
+  std::size_t i = bias_snapshots_.size() - 1;
+  while (i > 0 && bias_snapshots_[i].stamp_us > stamp_us) --i;
+  ba_ = bias_snapshots_[i].ba;
+  bg_ = bias_snapshots_[i].bg;
   refreshOutput();
   return true;
 }
@@ -382,8 +376,7 @@ void PoseImuFilter::initialize(TimeUs stamp_us, const Eigen::Vector3d& p_odom,
   p_ = p_odom;
   v_.setZero();
   ba_.setZero();
-  bias_snapshot_count_ = 0;
-  bias_snapshot_next_ = 0;
+  bias_snapshots_.clear();
   bg_.setZero();
   q_filter_odom_.setIdentity();
   p_filter_odom_.setZero();
@@ -477,9 +470,9 @@ void PoseImuFilter::changeImu(const Eigen::Vector3d& gyro_bias_delta_rad_s,
   last_gyro_rad_s_ += gyro_bias_delta_rad_s;
   last_accel_m_s2_ += accel_bias_delta_m_s2;
   accel_average_m_s2_ += accel_bias_delta_m_s2;
-  for (BiasSnapshot& b : bias_snapshots_) {
-    b.ba += accel_bias_delta_m_s2;
-    b.bg += gyro_bias_delta_rad_s;
+  for (std::size_t i = 0; i < bias_snapshots_.size(); ++i) {
+    bias_snapshots_[i].ba += accel_bias_delta_m_s2;
+    bias_snapshots_[i].bg += gyro_bias_delta_rad_s;
   }
   history_.clear();
   replay_.clear();

@@ -21,7 +21,6 @@
 // No heap allocation in addImu/updatePose. Not thread-safe: one owner calls it.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -244,9 +243,7 @@ class PoseImuFilter {
     Eigen::Vector3d ba = Eigen::Vector3d::Zero();
     Eigen::Vector3d bg = Eigen::Vector3d::Zero();
   };
-  std::array<BiasSnapshot, kBiasSnapshots> bias_snapshots_{};
-  std::size_t bias_snapshot_next_ = 0;
-  std::size_t bias_snapshot_count_ = 0;
+  RingBuffer<BiasSnapshot> bias_snapshots_{kBiasSnapshots};
 };
 
 }  // namespace hero::estimation

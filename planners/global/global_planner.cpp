@@ -327,12 +327,10 @@ GlobalPlan GlobalPlanner::planFrom(const maps::CollisionWorld& world, const Eige
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   // The iteration cap ends the search the same way on any machine and under any load; the
-  // wall-time budget is the real-time safety limit behind it.
-  const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                         std::max(params_.time_budget_s - elapsed, 0.0)));
+  // wall-time budget (from the start of the call) is the real-time safety limit behind it.
+  const Clock::time_point deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                              std::chrono::duration<double>(params_.time_budget_s));
   bool out_of_time = false;
   planner->solve(ob::PlannerTerminationCondition([&] {
     ++result.iterations;
