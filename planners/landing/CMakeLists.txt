@@ -5,4 +5,5 @@ add_library(hero_planners_landing
   open_loop_landing.cpp
 )
 hero_target_defaults(hero_planners_landing)
-target_link_libraries(hero_planners_landing PUBLIC hero_estimation hero_controllers)
+target_link_libraries(hero_planners_landing
+  PUBLIC hero_estimation hero_controllers hero_planners_local)

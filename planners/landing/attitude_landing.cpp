@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -67,6 +68,12 @@ void validate(const AttitudeLandingParams& p) {
           "finite and > 0", p.brake_speed_m_s);
   require(std::isfinite(p.max_brake_s) && p.max_brake_s >= 0.0, "max_brake_s", "finite and >= 0",
           p.max_brake_s);
+  require(std::isfinite(p.keep_off_gain_per_s2) && p.keep_off_gain_per_s2 >= 0.0,
+          "keep_off_gain_per_s2", "finite and >= 0", p.keep_off_gain_per_s2);
+  require(std::isfinite(p.keep_off_damping_per_s) && p.keep_off_damping_per_s >= 0.0,
+          "keep_off_damping_per_s", "finite and >= 0", p.keep_off_damping_per_s);
+  require(std::isfinite(p.max_keep_off_accel_m_s2) && p.max_keep_off_accel_m_s2 >= 0.0,
+          "max_keep_off_accel_m_s2", "finite and >= 0", p.max_keep_off_accel_m_s2);
   require(std::isfinite(p.timeout_s) && p.timeout_s > 0.0, "timeout_s", "finite and > 0",
           p.timeout_s);
   require(std::isfinite(p.damping_per_s) && p.damping_per_s >= 0.0, "damping_per_s",
@@ -85,11 +92,40 @@ void AttitudeLanding::start(TimeUs now_us) {
   reason_ = "";
   start_us_ = now_us;
   phase_start_us_ = now_us;
+  rock_stamp_us_ = -1;
+  closing_m_s_ = 0.0;
 }
 
-controllers::ControlSetpoint AttitudeLanding::step(
-    const estimation::HeroState& state, TimeUs now_us,
-    const controllers::ControllerStatus& controller) {
+Eigen::Vector2d AttitudeLanding::keepOff(const RockAround* rock, TimeUs now_us) {
+  // A scan this old (a LiDAR gone quiet) says nothing about where the vehicle is now.
+  constexpr double kMaxScanAgeS = 0.5;
+  if (rock == nullptr || rock->stamp_us < 0 || seconds(rock->stamp_us, now_us) > kMaxScanAgeS ||
+      rock->sectors == 0) {
+    rock_stamp_us_ = -1;
+    closing_m_s_ = 0.0;
+    return Eigen::Vector2d::Zero();
+  }
+  if (rock->stamp_us != rock_stamp_us_) {
+    const double dt_s = seconds(rock_stamp_us_, rock->stamp_us);
+    if (rock_stamp_us_ >= 0 && dt_s > 0.0 && dt_s <= kMaxScanAgeS) {
+      // Low-passed: the nearest rock's distance jitters by a centimetre or so from scan to scan.
+      const double closing = (rock_nearest_m_ - rock->nearest_m) / dt_s;
+      closing_m_s_ = 0.5 * closing_m_s_ + 0.5 * closing;
+    }
+    rock_stamp_us_ = rock->stamp_us;
+    rock_nearest_m_ = rock->nearest_m;
+  }
+  const double inside_m = std::max(0.0, rock->reach_m - rock->nearest_m);
+  const double accel = std::min(params_.max_keep_off_accel_m_s2,
+                                params_.keep_off_gain_per_s2 * inside_m +
+                                    params_.keep_off_damping_per_s * std::max(0.0, closing_m_s_));
+  return accel * rock->away_world;
+}
+
+controllers::ControlSetpoint AttitudeLanding::step(const estimation::HeroState& state,
+                                                   TimeUs now_us,
+                                                   const controllers::ControllerStatus& controller,
+                                                   const RockAround* rock) {
   if (phase_ == Phase::NotStarted) start(now_us);
   if (phase_ == Phase::Braking) {
     const double speed = goodHorizontalSpeed(state);
@@ -121,7 +157,15 @@ controllers::ControlSetpoint AttitudeLanding::step(
     // Level, no yaw rate; the controller flies the descent. With a Good velocity, its horizontal
     // part is damped (the AttitudeLand mode's horizontal acceleration, heading frame).
     sp.mode = controllers::ControlMode::AttitudeLand;
-    if (std::isfinite(goodHorizontalSpeed(state)) && params_.damping_per_s > 0.0) {
+    const bool velocity_good = std::isfinite(goodHorizontalSpeed(state));
+    const Eigen::Vector2d keep_off_world =
+        velocity_good ? Eigen::Vector2d::Zero() : keepOff(rock, now_us);
+    if (keep_off_world.squaredNorm() > 0.0 && state.valid && state.quality.att &&
+        state.q_world_body.coeffs().allFinite()) {
+      const double yaw = estimation::so3::headingOf(state.q_world_body.normalized());
+      sp.acceleration_m_s2.head<2>() = Eigen::Rotation2Dd(-yaw) * keep_off_world;
+    }
+    if (velocity_good && params_.damping_per_s > 0.0) {
       const double yaw = estimation::so3::headingOf(state.q_world_body);
       const Eigen::Vector3d v_world = state.q_world_body.normalized() * state.v_body;
       const Eigen::Vector2d v_heading =

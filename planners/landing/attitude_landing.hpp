@@ -4,7 +4,8 @@
 // level keeps whatever horizontal speed it started with, and the drone would touch down sliding),
 // then it hands the descent to the controller's AttitudeLand mode (level, accelerometer-closed
 // descent speed, touchdown detection, spin-down: docs/controllers.md), which it does not
-// duplicate; while the velocity stays Good it damps the horizontal drift of that descent. Landed
+// duplicate; while the velocity stays Good it damps the horizontal drift of that descent, and
+// without it the rock the LiDAR sees beside the vehicle (RockAround) pushes it away. Landed
 // comes from the controller's status; Failed when the attitude group itself goes Bad (an open-loop
 // landing is then needed) or no touchdown came within timeout_s.
 //
@@ -14,6 +15,7 @@
 #include "estimation/hero_state.hpp"
 #include "estimation/time.hpp"
 #include "planners/landing/landing_status.hpp"
+#include "planners/local/near_rock.hpp"
 
 namespace hero::planners {
 
@@ -25,7 +27,15 @@ struct AttitudeLandingParams {
   // error from turning into a drift into the wall on a long descent (>= 0; 0: level only).
   double damping_per_s = 2.0;
   double max_damping_accel_m_s2 = 1.0;  // >= 0
-  double timeout_s = 60.0;              // no touchdown after this: Failed (> 0)
+  // During the descent, without a Good horizontal velocity, rock the latest scan saw nearer than
+  // its reach (RockAround) pushes the vehicle away from it: keep_off_gain_per_s2 per metre inside
+  // the reach, plus keep_off_damping_per_s times the speed the nearest rock closes in at (from
+  // successive scans), at most max_keep_off_accel_m_s2 (all >= 0; 0: off). A level descent on an
+  // attitude 0.8 deg off level drifted 1.8 m into a wall in a deep-mine campaign.
+  double keep_off_gain_per_s2 = 2.0;
+  double keep_off_damping_per_s = 2.0;
+  double max_keep_off_accel_m_s2 = 1.0;
+  double timeout_s = 60.0;  // no touchdown after this: Failed (> 0)
 };
 
 // Throws std::invalid_argument naming the field and the expected range.
@@ -40,9 +50,11 @@ class AttitudeLanding {
   // Starts (or restarts) the profile at now_us.
   void start(TimeUs now_us);
   // One step: the setpoint to pass to FlightController::update at now_us. `controller` is the
-  // controller's status after its previous update. Before start() it starts at now_us.
+  // controller's status after its previous update. Before start() it starts at now_us. rock:
+  // what the latest LiDAR scan saw beside the vehicle (nullptr, or one older than 0.5 s: nothing).
   controllers::ControlSetpoint step(const estimation::HeroState& state, TimeUs now_us,
-                                    const controllers::ControllerStatus& controller);
+                                    const controllers::ControllerStatus& controller,
+                                    const RockAround* rock = nullptr);
 
   LandingStatus status() const { return status_; }
   Phase phase() const { return phase_; }
@@ -56,6 +68,13 @@ class AttitudeLanding {
   const char* reason_ = "";
   TimeUs start_us_ = 0;
   TimeUs phase_start_us_ = 0;
+  // Keep-off: the scan last seen, its nearest rock, and the filtered speed it closes in at.
+  TimeUs rock_stamp_us_ = -1;
+  double rock_nearest_m_ = 0.0;
+  double closing_m_s_ = 0.0;
+
+  // The keep-off's horizontal acceleration, world axes (zero when nothing is near).
+  Eigen::Vector2d keepOff(const RockAround* rock, TimeUs now_us);
 };
 
 const char* toString(AttitudeLanding::Phase phase);

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "estimation/sensor_checks/lidar_checks.hpp"
+#include "planners/local/scan_coherence.hpp"
 
 namespace hero::planners {
 namespace {
@@ -227,20 +228,9 @@ CorridorEstimate CorridorEstimator::estimate(const pcl::PointCloud<estimation::L
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) continue;
     const double r = rangeOf(i);
     if (r < p.min_range_m || r > p.max_range_m) continue;
-    if (organised && r < p.coherence_range_m) {
-      const std::size_t column = i % width;
-      const std::size_t row_start = i - column;
-      const auto agrees = [&](std::size_t j) {
-        const auto& n = cloud.points[j];
-        if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return false;
-        return std::abs(rangeOf(j) - r) <= p.coherence_tolerance_m;
-      };
-      bool coherent = true;
-      for (std::size_t j = 1; coherent && j <= static_cast<std::size_t>(p.coherence_columns); ++j) {
-        coherent = agrees(row_start + (column + width - j % width) % width) &&
-                   agrees(row_start + (column + j) % width);
-      }
-      if (!coherent) continue;
+    if (organised && r < p.coherence_range_m &&
+        !coherentReturn(cloud, i, r, p.coherence_tolerance_m, p.coherence_columns)) {
+      continue;
     }
     const Eigen::Vector3d h = A * Eigen::Vector3d(q.x, q.y, q.z) + b;
     if (std::abs(h.z()) > p.slice_half_height_m) continue;

@@ -110,6 +110,7 @@ void validate(const MobilityStackParams& p) {
           "max_takeoff_tilt_rad", "in (0, pi/2]", p.max_takeoff_tilt_rad);
   require(p.takeoff_timeout_margin_s >= 1.0 && p.takeoff_timeout_margin_s <= 600.0,
           "takeoff_timeout_margin_s", "in [1, 600]", p.takeoff_timeout_margin_s);
+  validate(p.near_rock);
 }
 
 MobilityStack::MobilityStack(const MobilityStackParams& params)
@@ -121,7 +122,8 @@ MobilityStack::MobilityStack(const MobilityStackParams& params)
       corridor_estimator_(params.corridor),
       wall_follower_(params.wall_follow),
       attitude_landing_(params.attitude_landing),
-      open_loop_landing_(params.open_loop_landing) {
+      open_loop_landing_(params.open_loop_landing),
+      near_rock_(params.near_rock) {
   params_.frontiers = tracker_.params();
   params_.collision.free_bubble_center_m.reset();
 }
@@ -274,6 +276,11 @@ void MobilityStack::onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_
     ++stats_.scans_inserted;
   } else {
     ++stats_.scans_not_mapped;
+  }
+  const Command& lander = command(Service::Lander);
+  if (params_.landing_keep_off_rock && lander.kind == Kind::AttitudeLand && !lander.stopped &&
+      lander.status == CommandStatus::Running) {
+    rock_around_ = near_rock_.observe(cloud_sensor, T_world_sensor, params_.T_body_sensor, now_us);
   }
   // The corridor is estimated only for a flying wallFollow (it costs a Hough search per scan).
   const Command* flying = nullptr;
@@ -734,12 +741,15 @@ ControlSetpoint MobilityStack::stepLander(Command& c, TimeUs now_us,
         c.begun = true;
         if (attitude) {
           attitude_landing_.start(now_us);
+          rock_around_ = RockAround{};  // what a scan saw before the landing began is elsewhere
         } else {
           open_loop_landing_.start(now_us);
         }
       }
-      const ControlSetpoint sp = attitude ? attitude_landing_.step(state, now_us, controller)
-                                          : open_loop_landing_.step(state, now_us, controller);
+      const ControlSetpoint sp =
+          attitude ? attitude_landing_.step(state, now_us, controller,
+                                            params_.landing_keep_off_rock ? &rock_around_ : nullptr)
+                   : open_loop_landing_.step(state, now_us, controller);
       const LandingStatus ls = attitude ? attitude_landing_.status() : open_loop_landing_.status();
       if (ls == LandingStatus::Landed) {
         c.hold = ControlSetpoint{};  // on the floor: motors stay off

@@ -36,6 +36,7 @@
 #include "planners/landing/attitude_landing.hpp"
 #include "planners/landing/open_loop_landing.hpp"
 #include "planners/local/corridor_estimator.hpp"
+#include "planners/local/near_rock.hpp"
 #include "planners/local/wall_follower.hpp"
 
 namespace hero::planners {
@@ -81,6 +82,10 @@ struct MobilityStackParams {
   // A take-off that has not reached its height this long after h / takeoff_climb_rate_m_s has
   // passed fails (the tree then lands), [1, 600] s.
   double takeoff_timeout_margin_s = 15.0;
+  // A blind attitude landing (no Good horizontal velocity) keeps off the rock each LiDAR scan sees
+  // within near_rock.reach_m (NearRock; the push: attitude_landing's keep_off_*); false: level.
+  bool landing_keep_off_rock = true;
+  NearRockParams near_rock;
 };
 
 // Throws std::invalid_argument naming the field and the expected range (the nested structs by
@@ -277,6 +282,9 @@ class MobilityStack {
   WallFollower wall_follower_;
   AttitudeLanding attitude_landing_;
   OpenLoopLanding open_loop_landing_;
+  // The rock beside the vehicle in the latest scan taken during an attitude landing.
+  NearRock near_rock_;
+  RockAround rock_around_;
 
   GlobalImpl global_{*this};
   LocalImpl local_{*this};

@@ -3,6 +3,7 @@
 hero_add_test(test_planners_local MODULE planners
   SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/test_corridor_estimator.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/test_near_rock.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/test_wall_follower.cpp
   LIBS hero_planners_local hero_sim_sensors hero_sim_world)
 target_compile_definitions(test_planners_local PRIVATE
