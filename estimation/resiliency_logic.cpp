@@ -577,12 +577,20 @@ const HeroState& ResiliencyLogic::update(TimeUs now_us) {
     if (src < 0 || s.cfg.rank < m.streams[static_cast<std::size_t>(src)].cfg.rank)
       src = static_cast<int>(i);
   };
+  // A velocity the stream itself says is this uncertain is not one to fly or dead-reckon on.
+  const double max_var = m.cfg.max_velocity_sigma_m_s * m.cfg.max_velocity_sigma_m_s;
+  const auto velocity_trusted = [&](const StreamRuntime& s) {
+    return m.cfg.max_velocity_sigma_m_s <= 0.0 || !s.last.has_v_cov ||
+           s.last.v_cov.diagonal().maxCoeff() <= max_var;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     const StreamRuntime& s = m.streams[i];
     if (s.sup.state() != StreamState::Healthy || !s.has_sample) continue;
     any_attitude |= (s.cfg.provides & kAttitude) != 0;
-    consider(velocity_src, i, kBodyVelocity);
-    consider(vz_src, i, kVerticalVelocity);
+    if (velocity_trusted(s)) {
+      consider(velocity_src, i, kBodyVelocity);
+      consider(vz_src, i, kVerticalVelocity);
+    }
     consider(height_src, i, kHeight);
   }
   any_velocity = velocity_src >= 0;

@@ -297,6 +297,7 @@ ResiliencyConfig parseResiliencyConfig(const YAML::Node& root, const std::string
     s.count("consensus_min_jurors", c.consensus_min_jurors, 1000);
     s.number("correction_rate_m_s", c.correction_rate_m_s, 0.0, 100.0);
     s.number("dead_reckoning_decay_s", c.dead_reckoning_decay_s, 0.01, 3600.0);
+    s.number("max_velocity_sigma_m_s", c.max_velocity_sigma_m_s, 0.0, 100.0);
     s.number("correction_rate_rad_s", c.correction_rate_rad_s, 0.0, 10.0);
     s.section("consistency", [&](MapReader& k) {
       k.number("window_s", c.consistency.window_s, 1e-2, 60.0);

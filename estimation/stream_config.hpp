@@ -192,6 +192,12 @@ struct ResiliencyConfig {
   // Without any velocity source, a dead-reckoned output's velocity decays to zero with this time
   // constant (s) instead of being held.
   double dead_reckoning_decay_s = 2.0;
+  // A Healthy stream's velocity counts as a source for the quality vector (vxy, vz) and for a
+  // dead-reckoned output only while the standard deviation it reports for it (the largest of its
+  // velocity covariance's diagonal, square-rooted) is at most this (m/s; 0: no ceiling). Optical
+  // flow degrading in dust and darkness stays Healthy while its velocity scatters by a metre per
+  // second from one sample to the next, and says so.
+  double max_velocity_sigma_m_s = 0.3;
   double correction_rate_m_s = 0.1;     // how fast a rewind's position correction is applied
   double correction_rate_rad_s = 0.05;  // and its attitude correction
   ConsistencySettings consistency;

@@ -265,6 +265,57 @@ TEST(ResiliencyLogic, QualityFollowsWhatHealthyStreamsStillProvide) {
   EXPECT_DOUBLE_EQ(sc.logic.state().height_m, 1.0);
 }
 
+TEST(ResiliencyLogic, AVelocityItsOwnStreamCallsTooUncertainIsNotGood) {
+  // An optical flow stream (velocity, height, vertical velocity) beside a pose stream that stops
+  // at 5 s. Degrading in dust and darkness, the flow stays Healthy while it reports a velocity
+  // sigma of 0.35 - 0.9 m/s (its samples then scatter by a metre per second; deep-mine campaign
+  // seed 7). Above resiliency.max_velocity_sigma_m_s (0.3 m/s) its velocity vouches for nothing
+  // and is not dead-reckoned on; its height still counts.
+  const auto afterThePoseIsLost = [](double flow_sigma_m_s, double ceiling_m_s) {
+    ResiliencyConfig c = config(2);
+    c.streams[1].provides = kBodyVelocity | kHeight | kVerticalVelocity;
+    c.imu.enabled = true;
+    c.max_velocity_sigma_m_s = ceiling_m_s;
+    Scenario sc(c);
+    auto alter = [&](int i, TimeUs t, OdometrySample& s) {
+      if (i == 0) {
+        for (TimeUs ti = t - kPeriod + 5'000; ti <= t; ti += 5'000) {
+          ImuSample imu;
+          imu.stamp_us = ti;
+          imu.accel_m_s2 = {0, 0, 9.81};
+          sc.logic.addImu(imu);
+        }
+      }
+      if (i == 1) {
+        s.fields = kBodyVelocity | kHeight | kVerticalVelocity;
+        s.v_body = {0.0, 0.9, 0.0};
+        s.has_v_cov = true;
+        s.v_cov = Eigen::Matrix3d::Identity() * flow_sigma_m_s * flow_sigma_m_s;
+        s.height_m = 1.0;
+        s.vz_m_s = 0.0;
+      }
+      return true;
+    };
+    sc.run(5'000'000, alter);
+    const TimeUs gap = sc.t_us;
+    sc.run(7'000'000, [&](int i, TimeUs t, OdometrySample& s) {
+      return alter(i, t, s) && !(i == 0 && t >= gap);
+    });
+    for (const ResiliencyEvent& e : sc.events) {
+      EXPECT_FALSE(e.stream == "s1" && e.from == StreamState::Healthy) << "the flow stays Healthy";
+    }
+    return sc.logic.state();
+  };
+  const HeroState trusted = afterThePoseIsLost(0.1, 0.3);
+  EXPECT_EQ(trusted.quality, (QualityVector{false, true, true, true, true}));
+  EXPECT_NEAR(trusted.v_body.y(), 0.9, 1e-9);
+  const HeroState scattering = afterThePoseIsLost(0.5, 0.3);
+  EXPECT_EQ(scattering.quality, (QualityVector{false, true, false, false, true}));
+  EXPECT_GT(std::abs(scattering.v_body.y() - 0.9), 0.3) << "not the flow's velocity";
+  // 0: no ceiling.
+  EXPECT_EQ(afterThePoseIsLost(0.5, 0.0).quality, (QualityVector{false, true, true, true, true}));
+}
+
 TEST(ResiliencyLogic, ImuFailureMakesEveryFieldBad) {
   ResiliencyConfig c = config(1);
   c.imu.enabled = true;
