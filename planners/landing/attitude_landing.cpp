@@ -68,8 +68,10 @@ void validate(const AttitudeLandingParams& p) {
           "finite and > 0", p.brake_speed_m_s);
   require(std::isfinite(p.max_brake_s) && p.max_brake_s >= 0.0, "max_brake_s", "finite and >= 0",
           p.max_brake_s);
-  require(std::isfinite(p.keep_off_gain_per_s2) && p.keep_off_gain_per_s2 >= 0.0,
-          "keep_off_gain_per_s2", "finite and >= 0", p.keep_off_gain_per_s2);
+  require(std::isfinite(p.keep_off_gain_per_s) && p.keep_off_gain_per_s >= 0.0,
+          "keep_off_gain_per_s", "finite and >= 0", p.keep_off_gain_per_s);
+  require(std::isfinite(p.keep_off_speed_m_s) && p.keep_off_speed_m_s >= 0.0, "keep_off_speed_m_s",
+          "finite and >= 0", p.keep_off_speed_m_s);
   require(std::isfinite(p.keep_off_damping_per_s) && p.keep_off_damping_per_s >= 0.0,
           "keep_off_damping_per_s", "finite and >= 0", p.keep_off_damping_per_s);
   require(std::isfinite(p.max_keep_off_accel_m_s2) && p.max_keep_off_accel_m_s2 >= 0.0,
@@ -93,32 +95,38 @@ void AttitudeLanding::start(TimeUs now_us) {
   start_us_ = now_us;
   phase_start_us_ = now_us;
   rock_stamp_us_ = -1;
-  closing_m_s_ = 0.0;
+  away_m_s_ = 0.0;
+  has_away_speed_ = false;
 }
 
 Eigen::Vector2d AttitudeLanding::keepOff(const RockAround* rock, TimeUs now_us) {
   // A scan this old (a LiDAR gone quiet) says nothing about where the vehicle is now.
   constexpr double kMaxScanAgeS = 0.5;
   if (rock == nullptr || rock->stamp_us < 0 || seconds(rock->stamp_us, now_us) > kMaxScanAgeS ||
-      rock->sectors == 0) {
+      rock->sectors == 0 || rock->away_world.squaredNorm() == 0.0) {
     rock_stamp_us_ = -1;
-    closing_m_s_ = 0.0;
+    away_m_s_ = 0.0;
+    has_away_speed_ = false;
     return Eigen::Vector2d::Zero();
   }
   if (rock->stamp_us != rock_stamp_us_) {
     const double dt_s = seconds(rock_stamp_us_, rock->stamp_us);
     if (rock_stamp_us_ >= 0 && dt_s > 0.0 && dt_s <= kMaxScanAgeS) {
       // Low-passed: the nearest rock's distance jitters by a centimetre or so from scan to scan.
-      const double closing = (rock_nearest_m_ - rock->nearest_m) / dt_s;
-      closing_m_s_ = 0.5 * closing_m_s_ + 0.5 * closing;
+      const double away = (rock->nearest_m - rock_nearest_m_) / dt_s;
+      away_m_s_ = has_away_speed_ ? 0.5 * away_m_s_ + 0.5 * away : away;
+      has_away_speed_ = true;
     }
     rock_stamp_us_ = rock->stamp_us;
     rock_nearest_m_ = rock->nearest_m;
   }
+  // Until two scans have measured it, the vehicle is taken to be still.
   const double inside_m = std::max(0.0, rock->reach_m - rock->nearest_m);
-  const double accel = std::min(params_.max_keep_off_accel_m_s2,
-                                params_.keep_off_gain_per_s2 * inside_m +
-                                    params_.keep_off_damping_per_s * std::max(0.0, closing_m_s_));
+  const double wanted_m_s =
+      std::min(params_.keep_off_speed_m_s, params_.keep_off_gain_per_s * inside_m);
+  const double accel =
+      std::clamp(params_.keep_off_damping_per_s * (wanted_m_s - away_m_s_),
+                 -params_.max_keep_off_accel_m_s2, params_.max_keep_off_accel_m_s2);
   return accel * rock->away_world;
 }
 

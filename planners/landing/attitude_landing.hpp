@@ -28,13 +28,17 @@ struct AttitudeLandingParams {
   double damping_per_s = 2.0;
   double max_damping_accel_m_s2 = 1.0;  // >= 0
   // During the descent, without a Good horizontal velocity, rock the latest scan saw nearer than
-  // its reach (RockAround) pushes the vehicle away from it: keep_off_gain_per_s2 per metre inside
-  // the reach, plus keep_off_damping_per_s times the speed the nearest rock closes in at (from
-  // successive scans), at most max_keep_off_accel_m_s2 (all >= 0; 0: off). A level descent on an
-  // attitude 0.8 deg off level drifted 1.8 m into a wall in a deep-mine campaign.
-  double keep_off_gain_per_s2 = 2.0;
+  // its reach (RockAround) moves the vehicle away from it. The speed at which the vehicle moves
+  // away is measured by how fast the nearest rock's distance grows between successive scans
+  // (low-passed). It is steered to keep_off_gain_per_s per metre inside the reach, at most
+  // keep_off_speed_m_s: an acceleration of keep_off_damping_per_s times the difference, along the
+  // direction away, within +-max_keep_off_accel_m_s2 (all >= 0; max 0: off). The vehicle leaves
+  // the reach slowly and does not bounce from wall to wall. A level descent on an attitude 0.8 deg
+  // off level drifted 1.8 m into a wall in a deep-mine campaign.
+  double keep_off_gain_per_s = 1.0;
+  double keep_off_speed_m_s = 0.2;
   double keep_off_damping_per_s = 2.0;
-  double max_keep_off_accel_m_s2 = 1.0;
+  double max_keep_off_accel_m_s2 = 0.8;
   double timeout_s = 60.0;  // no touchdown after this: Failed (> 0)
 };
 
@@ -68,10 +72,11 @@ class AttitudeLanding {
   const char* reason_ = "";
   TimeUs start_us_ = 0;
   TimeUs phase_start_us_ = 0;
-  // Keep-off: the scan last seen, its nearest rock, and the filtered speed it closes in at.
+  // Keep-off: the scan last seen, its nearest rock, and the filtered speed away from it.
   TimeUs rock_stamp_us_ = -1;
   double rock_nearest_m_ = 0.0;
-  double closing_m_s_ = 0.0;
+  double away_m_s_ = 0.0;
+  bool has_away_speed_ = false;
 
   // The keep-off's horizontal acceleration, world axes (zero when nothing is near).
   Eigen::Vector2d keepOff(const RockAround* rock, TimeUs now_us);
