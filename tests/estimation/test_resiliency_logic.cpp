@@ -233,20 +233,23 @@ TEST(ResiliencyLogic, InvalidSamplesAreRejectedAndNeverReachTheOutput) {
   EXPECT_EQ(sc.logic.state().selected, 1);
 }
 
+// A level IMU at rest at 200 Hz over the sample period that ends at t.
+void feedRestingImu(ResiliencyLogic& logic, TimeUs t) {
+  for (TimeUs ti = t - kPeriod + 5'000; ti <= t; ti += 5'000) {
+    ImuSample imu;
+    imu.stamp_us = ti;
+    imu.accel_m_s2 = {0, 0, 9.81};
+    logic.addImu(imu);
+  }
+}
+
 TEST(ResiliencyLogic, QualityFollowsWhatHealthyStreamsStillProvide) {
   ResiliencyConfig c = config(2);
   c.streams[1].provides = kHeight | kVerticalVelocity;  // a downward range finder
   c.imu.enabled = true;
   Scenario sc(c);
   auto alter = [&](int i, TimeUs t, OdometrySample& s) {
-    if (i == 0) {
-      for (TimeUs ti = t - kPeriod + 5'000; ti <= t; ti += 5'000) {
-        ImuSample imu;
-        imu.stamp_us = ti;
-        imu.accel_m_s2 = {0, 0, 9.81};
-        sc.logic.addImu(imu);
-      }
-    }
+    if (i == 0) feedRestingImu(sc.logic, t);
     if (i == 1) {
       s.fields = kHeight | kVerticalVelocity;
       s.height_m = 1.0;
@@ -278,14 +281,7 @@ TEST(ResiliencyLogic, AVelocityItsOwnStreamCallsTooUncertainIsNotGood) {
     c.max_velocity_sigma_m_s = ceiling_m_s;
     Scenario sc(c);
     auto alter = [&](int i, TimeUs t, OdometrySample& s) {
-      if (i == 0) {
-        for (TimeUs ti = t - kPeriod + 5'000; ti <= t; ti += 5'000) {
-          ImuSample imu;
-          imu.stamp_us = ti;
-          imu.accel_m_s2 = {0, 0, 9.81};
-          sc.logic.addImu(imu);
-        }
-      }
+      if (i == 0) feedRestingImu(sc.logic, t);
       if (i == 1) {
         s.fields = kBodyVelocity | kHeight | kVerticalVelocity;
         s.v_body = {0.0, 0.9, 0.0};
