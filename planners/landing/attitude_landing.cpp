@@ -114,13 +114,13 @@ Eigen::Vector2d AttitudeLanding::keepOff(const RockAround* rock, TimeUs now_us) 
     if (rock_stamp_us_ >= 0 && dt_s > 0.0 && dt_s <= kMaxScanAgeS) {
       // Low-passed: the nearest rock's distance jitters by a centimetre or so from scan to scan.
       const double away = (rock->nearest_m - rock_nearest_m_) / dt_s;
+      // Until two scans have measured it, the vehicle is taken to be still (away_m_s_ 0).
       away_m_s_ = has_away_speed_ ? 0.5 * away_m_s_ + 0.5 * away : away;
       has_away_speed_ = true;
     }
     rock_stamp_us_ = rock->stamp_us;
     rock_nearest_m_ = rock->nearest_m;
   }
-  // Until two scans have measured it, the vehicle is taken to be still.
   const double inside_m = std::max(0.0, rock->reach_m - rock->nearest_m);
   const double wanted_m_s =
       std::min(params_.keep_off_speed_m_s, params_.keep_off_gain_per_s * inside_m);

@@ -49,7 +49,8 @@ RockAround NearRock::observe(const pcl::PointCloud<estimation::LidarPoint>& clou
   out.stamp_us = stamp_us;
   out.reach_m = p.reach_m;
   for (Sector& s : sectors_) s.count = 0;
-  if (!T_world_sensor.matrix().allFinite() || !T_body_sensor.matrix().allFinite()) return out;
+  // Only the rotation is used: a position that is NaN (none known) does not blind it.
+  if (!T_world_sensor.linear().allFinite() || !T_body_sensor.matrix().allFinite()) return out;
 
   const Eigen::Matrix3d R = T_world_sensor.linear();
   const Eigen::Vector3d body_in_sensor = T_body_sensor.inverse().translation();

@@ -76,7 +76,7 @@ class NearRock {
   const NearRockParams& params() const { return params_; }
 
   // What the scan taken at stamp_us saw. T_body_sensor: the sensor's extrinsic. A non-finite
-  // pose sees nothing.
+  // rotation (or extrinsic) sees nothing; the pose's translation is not read.
   RockAround observe(const pcl::PointCloud<estimation::LidarPoint>& cloud_sensor,
                      const Eigen::Isometry3d& T_world_sensor,
                      const Eigen::Isometry3d& T_body_sensor, TimeUs stamp_us);

@@ -73,13 +73,19 @@ TEST(NearRock, TheTunnelsEndAndItsWallPushOutOfTheCorner) {
   EXPECT_LT(r.away_world.y(), -0.5);
 }
 
-TEST(NearRock, ANonFinitePoseSeesNothingAndBadParametersAreRejectedByName) {
+TEST(NearRock, ANonFiniteRotationSeesNothingANonFinitePositionDoesNotMatter) {
   test::ScanRig rig(test::world("test_tunnel"));
   const Eigen::Isometry3d T = test::bodyPose({10.0, 1.5, 1.0}, 0.0);
-  Eigen::Isometry3d bad = T;
-  bad.translation().x() = std::nan("");
+  const auto& cloud = rig.scan(T);
   NearRock near;
-  EXPECT_EQ(near.observe(rig.scan(T), bad * rig.extrinsic(), rig.extrinsic(), 1).sectors, 0);
+  Eigen::Isometry3d no_rotation = T;
+  no_rotation.linear()(0, 0) = std::nan("");
+  EXPECT_EQ(near.observe(cloud, no_rotation * rig.extrinsic(), rig.extrinsic(), 1).sectors, 0);
+  Eigen::Isometry3d no_position = T;
+  no_position.translation().setConstant(std::nan(""));
+  const RockAround r = near.observe(cloud, no_position * rig.extrinsic(), rig.extrinsic(), 2);
+  EXPECT_GE(r.sectors, 3);
+  EXPECT_NEAR(r.away_world.y(), -1.0, 0.01);
   NearRockParams p;
   p.min_range_m = 2.0;
   try {
