@@ -42,7 +42,7 @@ find_package(fcl REQUIRED)
 find_package(ompl REQUIRED)
 
 # Modules in dependency order; a module folder joins the build when its first code arrives.
-foreach(module lcmtypes estimation mobility_services controllers maps planners executive sim apps)
+foreach(module lcmtypes estimation mobility_services controllers maps planners executive runtime sim apps)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -18,8 +18,9 @@ add_library(hero_fly
 )
 hero_target_defaults(hero_fly)
 target_link_libraries(hero_fly
-  PUBLIC hero_estimation hero_controllers hero_sim_world hero_sim_vehicle hero_sim_environment
-         hero_sim_odometry hero_sim_sensors hero_planners_local hero_planners_landing
+  PUBLIC hero_runtime hero_estimation hero_controllers hero_sim_world hero_sim_vehicle
+         hero_sim_environment hero_sim_odometry hero_sim_sensors hero_planners_local
+         hero_planners_landing
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
 # hero_explore: the lockstep run of `hero explore` (the mission tree on the real mobility services
@@ -34,8 +35,7 @@ add_library(hero_explore
 hero_target_defaults(hero_explore)
 target_link_libraries(hero_explore
   PUBLIC hero_fly hero_planners_services
-  PRIVATE hero_bt_xml hero_bt_observers hero_bt_domain hero_mobility_services hero_estimation_lcm
-          yaml-cpp
+  PRIVATE hero_bt_observers hero_mobility_services hero_estimation_lcm yaml-cpp
           nlohmann_json::nlohmann_json)
 
 # hero_campaign: seeded fault campaigns of explore runs (expansion, fault draws, the report over

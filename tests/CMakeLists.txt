@@ -4,7 +4,7 @@ hero_target_defaults(hero_test_support)
 target_link_libraries(hero_test_support PUBLIC GTest::gtest)
 target_compile_definitions(hero_test_support PRIVATE HERO_DEFAULT_DATA_DIR="${HERO_DATA_DIR}")
 
-foreach(module lcmtypes estimation mobility_services executive controllers maps planners sim apps trees)
+foreach(module lcmtypes estimation mobility_services executive controllers maps planners runtime sim apps trees)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

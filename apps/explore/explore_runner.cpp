@@ -13,18 +13,10 @@
 #include "apps/explore/run_lcm_log.hpp"
 #include "apps/fly/sim_loop.hpp"
 #include "estimation/imu/so3.hpp"
-#include "executive/bt/clock.hpp"
 #include "executive/bt/observers/btlog_writer.hpp"
-#include "executive/bt/script/enum_registry.hpp"
-#include "executive/bt/tick_error.hpp"
-#include "executive/bt/xml/default_registry.hpp"
-#include "executive/bt/xml/loader.hpp"
-#include "executive/domain/domain_nodes.hpp"
-#include "executive/domain/hero_blackboard_writer.hpp"
-#include "executive/domain/hero_entries.hpp"
-#include "executive/domain/hero_enums.hpp"
-#include "mobility_services/logic_reinit_requester.hpp"
+#include "executive/bt/tree.hpp"
 #include "mobility_services/service_requirements.hpp"
+#include "runtime/stack_step.hpp"
 #include "sim/sensors/lidar_cloud.hpp"
 
 namespace hero::explore {
@@ -35,22 +27,6 @@ std::string csvHead(TimeUs t_us) {
   std::snprintf(head, sizeof head, "%.3f,", static_cast<double>(t_us) * 1e-6);
   return head;
 }
-
-// The tree's re-init requests, counted on their way to the resiliency logic.
-class CountingReinitRequester final : public mobility::ReinitRequester {
- public:
-  explicit CountingReinitRequester(estimation::ResiliencyLogic& logic) : inner_(logic) {}
-  void setNow(TimeUs now_us) { inner_.setNow(now_us); }
-  int requestReinit(const mobility::ReinitSelection& selection) override {
-    ++calls_;
-    return inner_.requestReinit(selection);
-  }
-  int calls() const { return calls_; }
-
- private:
-  mobility::LogicReinitRequester inner_;
-  int calls_ = 0;
-};
 
 // Every action of the tree that runs: its span, and a "bt" event when it starts and ends.
 // Instant actions (scripts, AlwaysSuccess) never run and are not recorded.
@@ -103,13 +79,15 @@ class ActionRecorder final : public bt::TreeObserver {
   std::vector<std::string> events_;
 };
 
-const bt::script::EnumRegistry& heroEnums() {
-  static const bt::script::EnumRegistry enums = [] {
-    bt::script::EnumRegistry e;
-    bt::domain::registerHeroEnums(e);
-    return e;
-  }();
-  return enums;
+// The stack of the mission: HeRO and the controller of its vehicle, its tree and mobility services.
+runtime::StackConfig stackConfigOf(const ExploreMission& m) {
+  runtime::StackConfig config = fly::stackConfigOf(m.sim);
+  runtime::MissionConfig mission;
+  mission.tree_path = m.tree_path;
+  mission.tick_rate_hz = m.tick_rate_hz;
+  mission.stack = m.stack;
+  config.mission = std::move(mission);
+  return config;
 }
 
 }  // namespace
@@ -117,27 +95,18 @@ const bt::script::EnumRegistry& heroEnums() {
 struct ExploreRun::Impl final : fly::SimClient {
   Impl(const ExploreMission& mission, const sim::MineWorld& world, const ExploreOutputs& out)
       : m(mission),
-        loop(m.sim, world, true),
-        stack(m.stack),
-        reinit(loop.logic()),
+        stack_step(stackConfigOf(m)),
+        loop(m.sim, world, true, stack_step),
+        stack(*stack_step.mobility()),
+        tree(*stack_step.tree()),
         lcm_log(out.lcm_log.empty() ? nullptr
                                     : std::make_unique<RunLcmLog>(out.lcm_log, streamNames(m))),
         recorder(lcm_log.get()) {
-    bt::NodeRegistry registry = bt::defaultRegistry();
-    bt::domain::registerDomainNodes(registry);
-    bt::domain::registerServiceNodes(registry,
-                                     {&stack.global(), &stack.local(), &stack.lander(), &reinit});
-    bt::LoadOptions options;
-    options.enums = &heroEnums();
-    bt::domain::declareHeroEntries(options);
-    tree = bt::loadTreeFromFile(m.tree_path, registry, clock, options);
-    writer = std::make_unique<bt::domain::HeroBlackboardWriter>(tree->rootBlackboard());
-    tree->addObserver(&recorder);
+    tree.addObserver(&recorder);
     if (!out.btlog.empty()) {
-      btlog = std::make_unique<bt::BtlogWriter>(*tree, registry, out.btlog);
-      tree->addObserver(btlog.get());
+      btlog = std::make_unique<bt::BtlogWriter>(tree, *stack_step.registry(), out.btlog);
+      tree.addObserver(btlog.get());
     }
-    tick_period_us = static_cast<TimeUs>(std::llround(1e6 / m.tick_rate_hz));
     rows.reserve(
         static_cast<std::size_t>(std::min(m.sim.max_duration_s * m.sim.csv_rate_hz, 200'000.0)) +
         2);
@@ -146,9 +115,9 @@ struct ExploreRun::Impl final : fly::SimClient {
   ~Impl() override {
     if (btlog) {
       btlog->flush();
-      tree->removeObserver(btlog.get());
+      tree.removeObserver(btlog.get());
     }
-    tree->removeObserver(&recorder);
+    tree.removeObserver(&recorder);
   }
 
   void step() {
@@ -158,26 +127,17 @@ struct ExploreRun::Impl final : fly::SimClient {
         (touchdowns.empty() || touchdowns.back().stamp_us != s.last_touchdown->stamp_us)) {
       touchdowns.push_back(*s.last_touchdown);
     }
-    if (loop.crashed() || loop.timeUp()) done = true;
+    // A TickError stops the tree and the run; the vehicle kept the last command's setpoint.
+    if (loop.crashed() || loop.timeUp() || stack_step.tickFailed()) done = true;
+    const std::optional<TimeUs> tree_end_us = stack_step.treeEndUs();
     if (tree_end_us && loop.now() - *tree_end_us >= static_cast<TimeUs>(m.end_hold_s * 1e6)) {
       done = true;
     }
   }
 
-  // HeRO's pose of the LiDAR: the map is built where HeRO thinks the vehicle is.
-  void onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud) override {
-    const estimation::HeroState& hero = loop.estimate();
-    Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
-    if (hero.valid) {
-      T_world_body.linear() = hero.q_world_body.normalized().toRotationMatrix();
-      T_world_body.translation() = hero.p_world;
-    }
-    stack.onScan(cloud, T_world_body * m.stack.T_body_sensor, loop.now(),
-                 hero.valid && hero.quality.p);
-  }
-
-  controllers::ControlSetpoint setpoint(const estimation::HeroState& hero) override {
-    const TimeUs t = loop.now();
+  // Metrics of the flight (truth, once per controller period); the stack's tree and mobility
+  // services pick the setpoint.
+  std::optional<controllers::ControlSetpoint> setpoint(const estimation::HeroState&) override {
     const Eigen::Vector3d p = loop.missionPosition();
     if (have_last_p) {
       path_length_m += (p - last_p).norm();
@@ -185,29 +145,7 @@ struct ExploreRun::Impl final : fly::SimClient {
     last_p = p;
     have_last_p = true;
     max_distance_m = std::max(max_distance_m, p.norm());
-    if (!tree_end_us && t >= next_tick_us) {
-      next_tick_us += tick_period_us;
-      tick(hero, t);
-    }
-    return stack.step(t, hero, loop.controllerStatus());
-  }
-
-  void tick(const estimation::HeroState& hero, TimeUs t) {
-    clock.set(t);
-    reinit.setNow(t);
-    writer->write(hero, t);
-    try {
-      tree_status = tree->tickOnce();
-    } catch (const bt::TickError& e) {
-      // The tree cannot go on; the vehicle keeps the last command's setpoint until the run ends.
-      tree_error = e.what();
-      errored = true;
-      tree_end_us = t;
-      done = true;
-      return;
-    }
-    ++ticks;
-    if (bt::isCompleted(tree_status)) tree_end_us = t;
+    return std::nullopt;
   }
 
   void onOdometry(int stream, const estimation::OdometrySample& sample) override {
@@ -250,22 +188,14 @@ struct ExploreRun::Impl final : fly::SimClient {
   }
 
   ExploreMission m;
+  runtime::StackStep stack_step;
   fly::SimLoop loop;
-  planners::MobilityStack stack;
-  CountingReinitRequester reinit;
-  bt::ManualClock clock;
+  planners::MobilityStack& stack;
+  bt::Tree& tree;
   std::unique_ptr<RunLcmLog> lcm_log;
   ActionRecorder recorder;
-  std::unique_ptr<bt::Tree> tree;
-  std::unique_ptr<bt::domain::HeroBlackboardWriter> writer;
   std::unique_ptr<bt::BtlogWriter> btlog;
 
-  TimeUs tick_period_us = 100'000, next_tick_us = 0;
-  bt::NodeStatus tree_status = bt::NodeStatus::Idle;
-  bool errored = false;
-  std::string tree_error;
-  std::optional<TimeUs> tree_end_us;
-  std::uint64_t ticks = 0;
   bool done = false;
   std::vector<sim::Touchdown> touchdowns;
   Eigen::Vector3d last_p = Eigen::Vector3d::Zero();
@@ -323,22 +253,24 @@ ExploreResult ExploreRun::result() const {
   r.crashed = loop.crashed();
   r.crash = loop.truth().crash;
   r.landed = loop.truth().landed && !loop.controllerStatus().motors_armed;
-  r.tree_status = d.errored ? "ERROR" : bt::toString(d.tree_status);
-  r.tree_error = d.tree_error;
-  if (d.tree_end_us) r.tree_end_s = static_cast<double>(*d.tree_end_us) * 1e-6;
-  r.ticks = d.ticks;
+  r.tree_status = d.stack_step.tickFailed() ? "ERROR" : bt::toString(d.stack_step.treeStatus());
+  r.tree_error = d.stack_step.tickError();
+  if (const std::optional<TimeUs> end_us = d.stack_step.treeEndUs()) {
+    r.tree_end_s = static_cast<double>(*end_us) * 1e-6;
+  }
+  r.ticks = d.stack_step.ticks();
   r.actions = d.recorder.spans(r.sim_time_s);
   for (const ActionSpan& a : r.actions) {
     r.action_seconds[a.action] += a.end_s - a.start_s;
     if (a.action == "Takeoff") ++r.takeoffs;
   }
   r.touchdowns = d.touchdowns;
-  const bt::Entry* recoveries = d.tree->rootBlackboard().get("recoveries");
+  const bt::Entry* recoveries = d.tree.rootBlackboard().get("recoveries");
   r.recoveries =
       recoveries != nullptr && recoveries->has_value && recoveries->type == bt::ValueType::Int
           ? static_cast<int>(recoveries->value.i)
           : -1;
-  r.tree_reinit_requests = d.reinit.calls();
+  r.tree_reinit_requests = d.stack_step.treeReinitRequests();
 
   // The map against the truth: every known-free leaf's centre in the world, weighted by its voxels.
   const maps::OccupancyMap& map = d.stack.map();

@@ -89,7 +89,10 @@ struct ErrorStats {
 
 struct FlyRun::Impl final : SimClient {
   Impl(const FlyMission& mission, const sim::MineWorld& w)
-      : m(mission), world(w), loop(mission, w, usesLidar(mission)) {
+      : m(mission),
+        world(w),
+        stack(stackConfigOf(mission)),
+        loop(mission, w, usesLidar(mission), stack) {
     for (const auto& sc : m.resiliency.streams) result.stream_names.push_back(sc.name);
     if (const sim::LidarModel* lidar = loop.lidar()) {
       corridor_estimator.reserve(static_cast<std::size_t>(lidar->params().rings) *
@@ -135,7 +138,8 @@ struct FlyRun::Impl final : SimClient {
     return c;
   }
 
-  controllers::ControlSetpoint setpoint(const estimation::HeroState& hero) override {
+  // The segment script flies every setpoint (the stack has no mission half).
+  std::optional<controllers::ControlSetpoint> setpoint(const estimation::HeroState& hero) override {
     controllers::ControlSetpoint sp;
     if (segment < 0) {
       // Before take-off the streams initialise on the floor; the motors stay off until HeRO has
@@ -418,6 +422,7 @@ struct FlyRun::Impl final : SimClient {
 
   FlyMission m;
   const sim::MineWorld& world;
+  runtime::StackStep stack;
   SimLoop loop;
   bool done = false;
 

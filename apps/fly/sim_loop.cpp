@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/flight_controller.hpp"
+#include "controllers/attitude_estimator.hpp"
 #include "estimation/imu/so3.hpp"
-#include "estimation/resiliency_logic.hpp"
+#include "estimation/reinit_request.hpp"
+#include "estimation/resiliency_event.hpp"
+#include "estimation/stream_state.hpp"
 #include "sim/environment/environment.hpp"
 #include "sim/odometry/emulated_stream.hpp"
 #include "sim/sensors/imu_model.hpp"
@@ -45,16 +47,23 @@ controllers::VehicleModel vehicleModelOf(const sim::QuadrotorParams& p) {
   return v;
 }
 
+runtime::StackConfig stackConfigOf(const FlyMission& mission) {
+  runtime::StackConfig config;
+  config.resiliency = mission.resiliency;
+  config.controller = controllerParamsOf(mission);
+  return config;
+}
+
 struct SimLoop::Impl {
-  Impl(const FlyMission& mission, const sim::MineWorld& w, bool with_lidar)
+  Impl(const FlyMission& mission, const sim::MineWorld& w, bool with_lidar,
+       runtime::StackStep& stack_step)
       : m(mission),
         world(w),
         quad(m.vehicle,
              sim::VehicleWorld{[&w](double x, double y) { return w.floorHeightAt(x, y); },
                                [&w](const Eigen::Vector3d& p) { return w.isFree(p); }}),
         env(m.environment),
-        logic(m.resiliency),
-        controller(controllerParamsOf(m)),
+        stack(stack_step),
         autopilot_estimator(m.autopilot_estimator) {
     for (std::size_t i = 0; i < m.imus.size(); ++i) {
       sim::ImuNoiseParams noise = m.imu;
@@ -67,7 +76,7 @@ struct SimLoop::Impl {
       if (sources.empty()) {
         if (i == 0) source = 0;
       } else {
-        source = logic.imuSourceIndex(m.imus[i].name);
+        source = stack.imuSourceIndex(m.imus[i].name);
       }
       hero_source.push_back(source);
       if (m.imus[i].name == m.autopilot_imu) autopilot_imu = static_cast<int>(i);
@@ -82,7 +91,7 @@ struct SimLoop::Impl {
     R0 = Eigen::AngleAxisd(m.start_yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     for (std::size_t i = 0; i < m.emulated_streams.size(); ++i) {
       streams.emplace_back(m.emulated_streams[i], m.seed * 1'000'003 + 17 * (i + 1));
-      const int index = logic.streamIndex(m.emulated_streams[i].name);
+      const int index = stack.streamIndex(m.emulated_streams[i].name);
       if (index < 0)
         throw MissionError("stream '" + m.emulated_streams[i].name + "' not configured");
       logic_index.push_back(index);
@@ -125,6 +134,7 @@ struct SimLoop::Impl {
         T_world_body.translation() = state.p_world;
         lidar->scan(T_world_body, t, here, scan);
         sim::toPointCloud(scan, cloud);
+        stack.addScan(cloud, t);
         client.onScan(cloud);
       }
     }
@@ -141,7 +151,7 @@ struct SimLoop::Impl {
       samples.clear();
       streams[i].step(truth, here, env, samples);
       for (const auto& s : samples) {
-        logic.addOdometry(logic_index[i], s);
+        stack.addOdometry(logic_index[i], s);
         client.onOdometry(logic_index[i], s);
       }
     }
@@ -160,7 +170,7 @@ struct SimLoop::Impl {
       for (std::size_t i = 0; i < imus.size(); ++i) {
         if (!env.deliversImu(m.imus[i].name, i, t)) continue;
         const estimation::ImuSample reading = imus[i].measure(t, force, rate);
-        if (hero_source[i] >= 0) logic.addImu(hero_source[i], reading);
+        if (hero_source[i] >= 0) stack.addImu(hero_source[i], reading);
         if (i == 0) client.onImu(reading);
         if (static_cast<int>(i) == autopilot_imu) autopilot_estimator.addImu(reading);
       }
@@ -175,8 +185,10 @@ struct SimLoop::Impl {
     }
   }
 
-  void drainLogic(SimClient& client) {
-    for (const auto& e : logic.events()) {
+  // What the stack's estimate reports: logged, counted, and the re-init requests routed to the
+  // emulated streams by name.
+  void drain(SimClient& client, const runtime::Estimate& estimate) {
+    for (const auto& e : estimate.events) {
       client.onEvent(e);
       ++events;
       if (e.kind == estimation::EventKind::Switch) ++switches;
@@ -186,20 +198,19 @@ struct SimLoop::Impl {
                           estimation::toString(e.from) + "," + estimation::toString(e.to) + ",\"" +
                           e.reason + "\"");
     }
-    logic.clearEvents();
-    for (const auto& r : logic.reinitRequests()) {
+    for (const auto& r : estimate.reinit_requests) {
       client.onReinitRequest(r);
       ++reinit_requests;
       for (auto& stream : streams) {
         if (stream.spec().name == r.stream) stream.requestReinit(t);
       }
     }
-    logic.clearReinitRequests();
   }
 
   void control(SimClient& client) {
-    const estimation::HeroState& hero = logic.update(t);
-    drainLogic(client);
+    const runtime::Estimate& estimate = stack.estimate(t);
+    drain(client, estimate);
+    const estimation::HeroState& hero = *estimate.state;
     if (hero.valid && hero.quality.p) {
       // After a frame break HeRO's position lives in a new frame: it is aligned with the truth by
       // its first Good sample (position and heading) and measured within it.
@@ -215,31 +226,18 @@ struct SimLoop::Impl {
       const Eigen::Vector3d err = hero.p_world - (error_R * truth + error_t);
       max_position_error_m = std::max(max_position_error_m, err.norm());
     }
-    const controllers::ControlSetpoint sp = client.setpoint(hero);
+    const std::optional<controllers::ControlSetpoint> scripted = client.setpoint(hero);
+    runtime::ActInputs inputs;
     // A landing-gear switch when the vehicle has one; else touchdowns come from the IMU.
-    const controllers::ContactHint contact{m.contact_sensor, state.on_floor};
-    controllers::AutopilotAttitude own;
-    if (autopilot_imu >= 0) {
-      // The autopilot fuses HeRO's attitude while HeRO vouches for it, and flies on its own.
-      if (hero.valid && hero.quality.att) {
-        controllers::AttitudeAid aid;
-        aid.q_world_body = hero.q_world_body;
-        aid.has_velocity = hero.quality.vxy && hero.quality.vz;
-        aid.v_world = hero.q_world_body * hero.v_body;
-        aid.has_specific_force = true;
-        aid.specific_force_body =
-            hero.a_body +
-            hero.q_world_body.conjugate() * Eigen::Vector3d(0.0, 0.0, m.vehicle.gravity_m_s2);
-        autopilot_estimator.aid(aid);
-      }
-      own = autopilot_estimator.output(t);
-    }
-    const controllers::ControlOutput out = controller.update(hero, sp, t, contact, own);
-    wrench.thrust_n = out.thrust_n;
-    wrench.torque_body_nm = out.torque_body_nm;
-    // Motors stopped: the vehicle stands on the ground (the controller disarms only once landed),
-    // as an autopilot's landed state tells the estimator onboard.
-    logic.setAtRest(!out.motors_armed);
+    inputs.contact = {m.contact_sensor, state.on_floor};
+    // The autopilot flies on its own estimate (and fuses HeRO's attitude while HeRO vouches for
+    // it, from its next IMU reading on).
+    if (autopilot_imu >= 0) inputs.autopilot = autopilot_estimator.output(t);
+    inputs.scripted = scripted ? &*scripted : nullptr;
+    const runtime::Command command = stack.act(t, inputs);
+    if (autopilot_imu >= 0 && command.aid) autopilot_estimator.aid(*command.aid);
+    wrench.thrust_n = command.output.thrust_n;
+    wrench.torque_body_nm = command.output.torque_body_nm;
   }
 
   FlyMission m;
@@ -250,8 +248,7 @@ struct SimLoop::Impl {
   std::vector<sim::ImuModel> imus;
   std::vector<int> hero_source;  // per IMU: HeRO's source index, or -1
   int autopilot_imu = -1;        // the IMU the autopilot's estimator reads, or -1
-  estimation::ResiliencyLogic logic;
-  controllers::FlightController controller;
+  runtime::StackStep& stack;
   controllers::AttitudeEstimator autopilot_estimator;
   std::vector<sim::EmulatedStream> streams;
   std::vector<int> logic_index;
@@ -283,8 +280,9 @@ struct SimLoop::Impl {
   int switches = 0, reinit_requests = 0, events = 0;
 };
 
-SimLoop::SimLoop(const FlyMission& mission, const sim::MineWorld& world, bool with_lidar)
-    : impl_(std::make_unique<Impl>(mission, world, with_lidar)) {}
+SimLoop::SimLoop(const FlyMission& mission, const sim::MineWorld& world, bool with_lidar,
+                 runtime::StackStep& stack)
+    : impl_(std::make_unique<Impl>(mission, world, with_lidar, stack)) {}
 SimLoop::~SimLoop() = default;
 
 void SimLoop::step(SimClient& client) {
@@ -312,13 +310,10 @@ const sim::QuadrotorState& SimLoop::truth() const {
   return impl_->state;
 }
 const estimation::HeroState& SimLoop::estimate() const {
-  return impl_->logic.state();
-}
-estimation::ResiliencyLogic& SimLoop::logic() {
-  return impl_->logic;
+  return impl_->stack.state();
 }
 controllers::ControllerStatus SimLoop::controllerStatus() const {
-  return impl_->controller.status();
+  return impl_->stack.controllerStatus();
 }
 const sim::LidarModel* SimLoop::lidar() const {
   return impl_->lidar.get();

@@ -1,18 +1,21 @@
 #pragma once
-// The simulated vehicle with HeRO in the loop, one 1 ms step at a time: the shared core of
-// `hero fly` (scripted setpoints) and `hero explore` (the mission tree on the mobility services).
-// The mine, the quadrotor, the IMU, the scripted environment and the emulated odometry streams feed
-// the real resiliency logic; the flight controller closes its loops on the HeroState it outputs
-// (never on the truth). What to fly comes from a SimClient, asked every controller period.
+// The simulated vehicle and its world, stepped 1 ms at a time in lockstep with the autonomy stack
+// (runtime::StackStep): the shared core of `hero fly` (scripted setpoints) and `hero explore` (the
+// mission tree on the mobility services). The mine, the quadrotor, the IMUs, the scripted
+// environment and the emulated odometry streams feed the stack's real resiliency logic; the flight
+// controller closes its loops on the HeroState it outputs (never on the truth).
 //
 // Per step: vehicle, environment, the LiDAR at its rate when enabled (from the true pose, under the
-// environment's dust), the emulated streams (each at its own rate and latency), the IMU at its
-// rate; every controller period the resiliency logic is updated, its events are logged and its
-// re-init requests go to the streams, the client picks the setpoint and the controller's thrust and
-// torques are held until the next period; rows are offered to the client at the mission's csv rate.
+// environment's dust; the scan goes to the stack at HeRO's pose, then to the client), the emulated
+// streams (each at its own rate and latency), the IMUs at their rate; every controller period the
+// stack's estimate() is taken (its events are logged and its re-init requests go to the streams),
+// the client may script the setpoint, the stack's act() gives thrust and torques, which are held
+// until the next period, and the autopilot's own estimator takes HeRO's aid; rows are offered to
+// the client at the mission's csv rate.
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,7 @@
 #include "controllers/control_output.hpp"
 #include "controllers/control_setpoint.hpp"
 #include "estimation/hero_state.hpp"
+#include "runtime/stack_step.hpp"
 #include "sim/sensors/lidar_model.hpp"
 #include "sim/vehicle/quadrotor.hpp"
 #include "sim/world/mine_world.hpp"
@@ -34,7 +38,6 @@ struct OdometrySample;
 struct ImuSample;
 struct ResiliencyEvent;
 struct ReinitRequest;
-class ResiliencyLogic;
 }  // namespace hero::estimation
 
 namespace hero::fly {
@@ -43,9 +46,11 @@ namespace hero::fly {
 class SimClient {
  public:
   virtual ~SimClient() = default;
-  // Every controller period, after the resiliency logic's update: the setpoint to fly. `hero` is
-  // the logic's output at now; the controller's status is that of its previous update.
-  virtual controllers::ControlSetpoint setpoint(const estimation::HeroState& hero) = 0;
+  // Every controller period, after the stack's estimate(): the setpoint to fly, or none to let the
+  // stack's tree and mobility services decide. `hero` is the estimate at now; the controller's
+  // status is that of its previous update.
+  virtual std::optional<controllers::ControlSetpoint> setpoint(
+      const estimation::HeroState& hero) = 0;
   // Every LiDAR scan (sensor frame, NaN = no return, at the loop's now), when the loop scans.
   virtual void onScan(const pcl::PointCloud<estimation::LidarPoint>& cloud_sensor) {
     static_cast<void>(cloud_sensor);
@@ -70,9 +75,11 @@ class SimLoop {
  public:
   static constexpr TimeUs kStepUs = 1000;  // the vehicle's integration period
 
-  // The world must outlive the loop. with_lidar: scan the simulated LiDAR at its rate. Throws
-  // MissionError when the start is not free space or a component refuses its configuration.
-  SimLoop(const FlyMission& mission, const sim::MineWorld& world, bool with_lidar);
+  // The world and the stack (built from stackConfigOf(mission), a mission half added or not) must
+  // outlive the loop. with_lidar: scan the simulated LiDAR at its rate. Throws MissionError when
+  // the start is not free space or a component refuses its configuration.
+  SimLoop(const FlyMission& mission, const sim::MineWorld& world, bool with_lidar,
+          runtime::StackStep& stack);
   ~SimLoop();
   SimLoop(const SimLoop&) = delete;
   SimLoop& operator=(const SimLoop&) = delete;
@@ -90,7 +97,6 @@ class SimLoop {
   const sim::MineWorld& world() const;
   const sim::QuadrotorState& truth() const;
   const estimation::HeroState& estimate() const;
-  estimation::ResiliencyLogic& logic();
   controllers::ControllerStatus controllerStatus() const;
   // The LiDAR (null without it) and the latest scan as a cloud (sensor frame).
   const sim::LidarModel* lidar() const;
@@ -121,5 +127,8 @@ class SimLoop {
 
 // The controller's model of the simulated vehicle (mass, inertia, thrust and torque limits).
 controllers::VehicleModel vehicleModelOf(const sim::QuadrotorParams& p);
+// The stack that flies the mission's vehicle: its resiliency logic and flight controller (no
+// mission half).
+runtime::StackConfig stackConfigOf(const FlyMission& mission);
 
 }  // namespace hero::fly
