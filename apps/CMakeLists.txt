@@ -60,6 +60,7 @@ add_executable(hero
   hero/fly_command.cpp
   hero/explore_command.cpp
   hero/campaign_command.cpp
+  hero/stop_signal.cpp
 )
 hero_target_defaults(hero)
 target_link_libraries(hero PRIVATE hero_replay hero_fly hero_explore hero_campaign hero_sim_ground_truth

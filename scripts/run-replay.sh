@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job for now: builds HeRO and replays the bundled EuRoC V1_01 configuration with its fault
+# Builds HeRO and replays the bundled EuRoC V1_01 configuration with its fault
 # schedule through the resiliency logic; results land in runs/v1_01_easy_faults/.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -303,7 +303,10 @@ bool runFinished(const std::string& run_dir) {
   for (const char* f : {"map.bt", "summary.json", "state.csv", "events.csv", "run.lcmlog"}) {
     if (!fs::is_regular_file(dir / f, ec)) return false;
   }
-  return true;
+  // A run stopped by a signal wrote its whole folder, but it did not finish: made again on resume.
+  // A summary that does not parse counts as finished, so reading it reports the error.
+  const json summary = json::parse(readTextFile(dir / "summary.json"), nullptr, false);
+  return summary.is_discarded() || !summary.contains("interrupted");
 }
 
 std::optional<RunFiles> readRunFolder(const std::string& run_dir) {

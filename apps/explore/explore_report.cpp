@@ -18,6 +18,8 @@ std::string summaryJson(const ExploreMission& mission, const ExploreResult& r) {
   j["tree"] = mission.tree_path;
   j["seed"] = mission.sim.seed;
   j["sim_time_s"] = r.sim_time_s;
+  // Only a run stopped early has the key: what stopped it.
+  if (r.stop_request != 0) j["interrupted"] = stopRequestName(r.stop_request);
   j["crashed"] = r.crashed;
   j["crash"] = fly::crashJson(r.crash);
   j["landed"] = r.landed;

@@ -197,6 +197,7 @@ struct ExploreRun::Impl final : fly::SimClient {
   std::unique_ptr<bt::BtlogWriter> btlog;
 
   bool done = false;
+  int stop_request = 0;
   std::vector<sim::Touchdown> touchdowns;
   Eigen::Vector3d last_p = Eigen::Vector3d::Zero();
   bool have_last_p = false;
@@ -214,8 +215,13 @@ void ExploreRun::advance(TimeUs dt_us) {
   while (!impl_->done && impl_->loop.now() + fly::SimLoop::kStepUs <= end) impl_->step();
 }
 
-void ExploreRun::runToEnd(const std::function<void(const ExploreRun&)>& progress) {
+void ExploreRun::runToEnd(const std::function<void(const ExploreRun&)>& progress,
+                          const StopFlag* stop) {
   while (!impl_->done) {
+    if (stop != nullptr && *stop != 0) {
+      impl_->stop_request = *stop;
+      break;
+    }
     impl_->step();
     if (progress && impl_->loop.now() % 1'000'000 == 0) progress(*this);
   }
@@ -344,6 +350,7 @@ ExploreResult ExploreRun::result() const {
   r.stream_names = Impl::streamNames(d.m);
   r.lcm_messages = d.lcm_log ? d.lcm_log->messages() : 0;
   r.rows = d.rows;
+  r.stop_request = d.stop_request;
   return r;
 }
 

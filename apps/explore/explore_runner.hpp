@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "apps/explore/explore_mission.hpp"
+#include "apps/stop_request.hpp"
 #include "estimation/hero_state.hpp"
 #include "planners/services/mobility_stack.hpp"
 #include "sim/vehicle/quadrotor.hpp"
@@ -91,6 +92,9 @@ struct ExploreResult {
   std::vector<std::string> event_log;
   std::vector<std::string> stream_names;
   std::vector<ExploreRow> rows;
+  // Non-zero: the run was stopped early by this request (the signal number from hero's commands);
+  // everything above covers the run up to then.
+  int stop_request = 0;
 };
 
 // Files a run writes as it goes (none when a path is empty).
@@ -114,8 +118,10 @@ class ExploreRun {
   // the tree ends the run (result().tree_status "ERROR", tree_error its message).
   void advance(TimeUs dt_us);
   // Runs to the end: the tree finished (and end_hold_s passed), a crash, or max_duration_s.
-  // `progress` is called about once per simulated second.
-  void runToEnd(const std::function<void(const ExploreRun&)>& progress = {});
+  // `progress` is called about once per simulated second. A non-zero *stop (polled every step)
+  // ends the run early; result().stop_request then holds its value.
+  void runToEnd(const std::function<void(const ExploreRun&)>& progress = {},
+                const StopFlag* stop = nullptr);
   bool finished() const;
 
   TimeUs now() const;

@@ -15,6 +15,8 @@ std::string summaryJson(const FlyMission& mission, const FlyResult& r) {
   j["world"] = mission.world_path;
   j["seed"] = mission.seed;
   j["sim_time_s"] = r.sim_time_s;
+  // Only a flight stopped early has the key: what stopped it.
+  if (r.stop_request != 0) j["interrupted"] = stopRequestName(r.stop_request);
   j["crashed"] = r.crashed;
   j["crash"] = crashJson(r.crash);
   j["landed"] = r.landed;

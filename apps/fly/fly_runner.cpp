@@ -457,9 +457,13 @@ void FlyRun::advance(TimeUs dt_us) {
   while (!impl_->done && impl_->now() + SimLoop::kStepUs <= end) impl_->step();
 }
 
-void FlyRun::runToEnd(const std::function<void(double)>& progress) {
+void FlyRun::runToEnd(const std::function<void(double)>& progress, const StopFlag* stop) {
   int last_percent = -1;
   while (!impl_->done) {
+    if (stop != nullptr && *stop != 0) {
+      impl_->result.stop_request = *stop;
+      break;
+    }
     impl_->step();
     if (progress) {
       const TimeUs t = impl_->now(), max_us = impl_->loop.maxUs();
@@ -470,7 +474,7 @@ void FlyRun::runToEnd(const std::function<void(double)>& progress) {
       }
     }
   }
-  if (progress) progress(1.0);
+  if (progress && impl_->result.stop_request == 0) progress(1.0);
 }
 
 bool FlyRun::finished() const {

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "apps/fly/fly_mission.hpp"
+#include "apps/stop_request.hpp"
 #include "estimation/hero_state.hpp"
 #include "sim/vehicle/quadrotor.hpp"
 #include "sim/world/mine_world.hpp"
@@ -83,9 +84,13 @@ struct FlyResult {
   int switches = 0;
   int reinit_requests = 0;
   int events = 0;
-  std::vector<std::string> event_log;  // "t_s kind stream: reason", for events.csv
+  // events.csv rows: "t_s,kind,stream,from,to,\"reason\"".
+  std::vector<std::string> event_log;
   std::vector<std::string> stream_names;
   std::vector<StateRow> rows;
+  // Non-zero: the flight was stopped early by this request (the signal number from hero's
+  // commands); everything above covers the flight up to then.
+  int stop_request = 0;
 };
 
 class FlyRun {
@@ -100,7 +105,10 @@ class FlyRun {
   // Advances the simulation by up to dt_us (whole 1 ms steps); stops early when the flight is over.
   void advance(TimeUs dt_us);
   // Flies to the end: all segments done, a crash, or max_duration_s.
-  void runToEnd(const std::function<void(double fraction)>& progress = {});
+  // A non-zero *stop (polled every step) ends the flight early; result().stop_request then holds
+  // its value.
+  void runToEnd(const std::function<void(double fraction)>& progress = {},
+                const StopFlag* stop = nullptr);
   bool finished() const;
 
   TimeUs now() const;

@@ -8,6 +8,7 @@
 #include "apps/explore/explore_runner.hpp"
 #include "apps/hero/arguments.hpp"
 #include "apps/hero/commands.hpp"
+#include "apps/hero/stop_signal.hpp"
 #include "mobility_services/service_requirements.hpp"
 
 namespace hero::app {
@@ -15,6 +16,8 @@ namespace hero::app {
 int exploreCommand(const std::vector<std::string>& args) {
   const auto parsed = runArguments("explore", args);
   if (!parsed) return 2;
+  // From here SIGINT / SIGTERM end the run at its next step with a complete run folder.
+  const StopOnSignal stop;
   const bool quiet = parsed->quiet;
   const std::string& out = parsed->out;
   explore::ExploreMission mission = explore::loadExploreMission(parsed->mission);
@@ -28,17 +31,19 @@ int exploreCommand(const std::vector<std::string>& args) {
   // The only wall clock of a run: how long it took, for the user.
   const auto wall_start = std::chrono::steady_clock::now();
   explore::ExploreRun run(mission, world, {dir / "tree.btlog", dir / "run.lcmlog"});
-  run.runToEnd([&](const explore::ExploreRun& r) {
-    if (quiet) return;
-    const estimation::HeroState& hero = r.estimate();
-    const std::string action = r.runningAction();
-    std::fprintf(
-        stderr, "\rhero explore: %6.1f s  best %-12s  %-14s  map %7.1f m3 free   ",
-        static_cast<double>(r.now()) * 1e-6,
-        std::string(mobility::toString(mobility::availableServices(hero.quality).best)).c_str(),
-        action.empty() ? "-" : action.c_str(),
-        static_cast<double>(r.stack().map().counts().free_voxels) * 0.008);
-  });
+  run.runToEnd(
+      [&](const explore::ExploreRun& r) {
+        if (quiet) return;
+        const estimation::HeroState& hero = r.estimate();
+        const std::string action = r.runningAction();
+        std::fprintf(
+            stderr, "\rhero explore: %6.1f s  best %-12s  %-14s  map %7.1f m3 free   ",
+            static_cast<double>(r.now()) * 1e-6,
+            std::string(mobility::toString(mobility::availableServices(hero.quality).best)).c_str(),
+            action.empty() ? "-" : action.c_str(),
+            static_cast<double>(r.stack().map().counts().free_voxels) * 0.008);
+      },
+      stop.flag());
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!quiet) std::fputs("\n", stderr);
@@ -73,6 +78,11 @@ int exploreCommand(const std::vector<std::string>& args) {
   if (!result.tree_error.empty()) {
     std::fprintf(stderr, "hero explore: the tree stopped with an error: %s\n",
                  result.tree_error.c_str());
+  }
+  if (result.stop_request != 0) {
+    std::fprintf(stderr, "hero explore: stopped by %s at %.1f s; the run folder %s is complete\n",
+                 stopRequestName(result.stop_request).c_str(), result.sim_time_s, out.c_str());
+    return 128 + result.stop_request;
   }
   if (result.crashed) return 1;
   return result.tree_status == "SUCCESS" ? 0 : 3;

@@ -6,12 +6,15 @@
 #include "apps/fly/fly_runner.hpp"
 #include "apps/hero/arguments.hpp"
 #include "apps/hero/commands.hpp"
+#include "apps/hero/stop_signal.hpp"
 
 namespace hero::app {
 
 int flyCommand(const std::vector<std::string>& args) {
   const auto parsed = runArguments("fly", args);
   if (!parsed) return 2;
+  // From here SIGINT / SIGTERM end the flight at its next step with a complete run folder.
+  const StopOnSignal stop;
   const bool quiet = parsed->quiet;
   const std::string& out = parsed->out;
   fly::FlyMission mission = fly::loadFlyMission(parsed->mission);
@@ -22,12 +25,14 @@ int flyCommand(const std::vector<std::string>& args) {
   // The only wall clock of a run: how long it took, for the user.
   const auto wall_start = std::chrono::steady_clock::now();
   fly::FlyRun run(mission, world);
-  run.runToEnd([&](double f) {
-    if (!quiet) {
-      std::fprintf(stderr, "\rhero fly: %5.1f s simulated (%3.0f%% of max_duration_s)",
-                   static_cast<double>(run.now()) * 1e-6, 100.0 * f);
-    }
-  });
+  run.runToEnd(
+      [&](double f) {
+        if (!quiet) {
+          std::fprintf(stderr, "\rhero fly: %5.1f s simulated (%3.0f%% of max_duration_s)",
+                       static_cast<double>(run.now()) * 1e-6, 100.0 * f);
+        }
+      },
+      stop.flag());
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (!quiet) std::fputs("\n", stderr);
@@ -53,6 +58,11 @@ int flyCommand(const std::vector<std::string>& args) {
                 result.max_position_error_m);
     std::printf("switches %d, re-init requests %d; wrote %s/{summary.json,state.csv,events.csv}\n",
                 result.switches, result.reinit_requests, out.c_str());
+  }
+  if (result.stop_request != 0) {
+    std::fprintf(stderr, "hero fly: stopped by %s at %.1f s; the run folder %s is complete\n",
+                 stopRequestName(result.stop_request).c_str(), result.sim_time_s, out.c_str());
+    return 128 + result.stop_request;
   }
   return result.crashed ? 1 : 0;
 }

@@ -4,6 +4,7 @@
 
 #include "apps/hero/arguments.hpp"
 #include "apps/hero/commands.hpp"
+#include "apps/hero/stop_signal.hpp"
 #include "apps/replay/replay_config.hpp"
 #include "apps/replay/replay_report.hpp"
 #include "apps/replay/replay_runner.hpp"
@@ -29,6 +30,8 @@ int replayCommand(const std::vector<std::string>& args) {
       data_dir = env;
   }
 
+  // From here SIGINT / SIGTERM end the replay at its next message with a complete run folder.
+  const StopOnSignal stop;
   const replay::ReplayConfig config = replay::loadReplayConfig(*config_path, data_dir);
   if (!quiet) std::fprintf(stderr, "hero replay: reading %zu streams\n", config.streams.size());
   const replay::ReplayInputs inputs = replay::loadReplayInputs(config);
@@ -36,9 +39,12 @@ int replayCommand(const std::vector<std::string>& args) {
     const std::string note = estimation::duplicatesNote(inputs.files[i], config.streams[i].file);
     if (!quiet && !note.empty()) std::fprintf(stderr, "hero replay: %s\n", note.c_str());
   }
-  const replay::ReplayResult result = replay::runReplay(config, inputs, [&](double f) {
-    if (!quiet) std::fprintf(stderr, "\rhero replay: %3.0f%%", 100.0 * f);
-  });
+  const replay::ReplayResult result = replay::runReplay(
+      config, inputs,
+      [&](double f) {
+        if (!quiet) std::fprintf(stderr, "\rhero replay: %3.0f%%", 100.0 * f);
+      },
+      stop.flag());
   if (!quiet) std::fputs("\n", stderr);
   replay::writeReplayReport(config, result, *out_dir);
   replay::writeDerivedRecordings(config, inputs, *out_dir);
@@ -60,6 +66,11 @@ int replayCommand(const std::vector<std::string>& args) {
           *result.followed_ate_rmse_m, *result.median_stream_ate_rmse_m);
     }
     std::printf("wrote %s/{output.tum,events.csv,summary.json}\n", out_dir->c_str());
+  }
+  if (result.stop_request != 0) {
+    std::fprintf(stderr, "hero replay: stopped by %s; the run folder %s is complete\n",
+                 stopRequestName(result.stop_request).c_str(), out_dir->c_str());
+    return 128 + result.stop_request;
   }
   return 0;
 }

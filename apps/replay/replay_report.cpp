@@ -35,6 +35,8 @@ std::ofstream openForWrite(const std::filesystem::path& p) {
 std::string summaryJson(const ReplayConfig& config, const ReplayResult& r) {
   nlohmann::json j;
   j["config"] = config.source;
+  // Only a replay stopped early has the key: what stopped it.
+  if (r.stop_request != 0) j["interrupted"] = stopRequestName(r.stop_request);
   j["duration_s"] = toSeconds(r.end_us - r.start_us);
   j["output"] = {
       {"ate_rmse_m", optional(r.output_ate_rmse_m)},

@@ -85,7 +85,7 @@ std::optional<Eigen::Vector3d> sourceMotion(const std::vector<Published>& pub, T
 }  // namespace
 
 ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
-                       const std::function<void(double)>& progress) {
+                       const std::function<void(double)>& progress, const StopFlag* stop) {
   if (inputs.streams.size() != config.resiliency.streams.size()) {
     throw std::invalid_argument("runReplay: inputs do not match the configured streams");
   }
@@ -140,6 +140,12 @@ ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
   TimeUs last_update = start;
 
   for (std::size_t m = 0; m < messages.size(); ++m) {
+    if (stop != nullptr && *stop != 0) {
+      // Stopped early: the figures cover the messages replayed so far.
+      r.stop_request = *stop;
+      r.end_us = m > 0 ? messages[m - 1].stamp_us : start;
+      break;
+    }
     const Message& msg = messages[m];
     if (msg.source < 0) {
       logic.addImu(inputs.imu[msg.index]);

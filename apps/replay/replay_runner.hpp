@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/replay/replay_config.hpp"
+#include "apps/stop_request.hpp"
 #include "estimation/imu_sample.hpp"
 #include "estimation/recorded/trajectory_file.hpp"
 #include "estimation/reinit_request.hpp"
@@ -91,10 +92,15 @@ struct ReplayResult {
   int followed_stream = -1;
   std::optional<double> followed_ate_rmse_m;
   std::optional<double> median_stream_ate_rmse_m;
+  // Non-zero: stopped early by this request (the signal number from hero's commands).
+  int stop_request = 0;
 };
 
-// `progress(fraction)` is called now and then with the share of messages processed.
+// `progress(fraction)` is called now and then with the share of messages processed. A non-zero
+// *stop (polled at every message) ends the replay early; the result covers what was replayed and
+// holds the value in stop_request.
 ReplayResult runReplay(const ReplayConfig& config, const ReplayInputs& inputs,
-                       const std::function<void(double)>& progress = {});
+                       const std::function<void(double)>& progress = {},
+                       const StopFlag* stop = nullptr);
 
 }  // namespace hero::replay

@@ -44,3 +44,18 @@ endforeach()
 set_tests_properties(CampaignRuns.TwoWorkersMakeEveryRunAndReport PROPERTIES FIXTURES_SETUP campaign_j2)
 set_tests_properties(CampaignRuns.GnuParallelFromCommandsTxtGivesTheSameCampaignJson PROPERTIES
                      FIXTURES_REQUIRED campaign_j2)
+
+# SIGINT / SIGTERM during hero explore and hero fly: the hero binary stopped mid-run leaves a
+# complete run folder (test_signals).
+add_executable(test_signals test_signals.cpp)
+hero_target_defaults(test_signals)
+target_link_libraries(test_signals PRIVATE hero_lcmtypes nlohmann_json::nlohmann_json GTest::gtest
+                                           GTest::gtest_main)
+target_compile_definitions(test_signals PRIVATE HERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           HERO_BINARY="$<TARGET_FILE:hero>"
+                           SIGNALS_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/signals")
+add_dependencies(test_signals hero)
+foreach(name SigtermEndsHeroExploreWithACompleteRunFolder SigintEndsHeroFlyWithACompleteRunFolder)
+  add_test(NAME Signals.${name} COMMAND test_signals --gtest_filter=Signals.${name})
+  set_tests_properties(Signals.${name} PROPERTIES LABELS apps TIMEOUT 120)
+endforeach()

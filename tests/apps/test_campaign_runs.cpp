@@ -2,7 +2,8 @@
 // short mine_entrance mission, a VIO crash drawn on one seed) made by `hero campaign -j 2`, the
 // same campaign made by GNU parallel from commands.txt and reported by `hero campaign report`,
 // with a byte-identical campaign.json; and a campaign stopped by SIGTERM that still reports its
-// finished runs, marked incomplete. CAMPAIGN_TEST_DIR is shared by the ctest entries (fixtures).
+// finished runs, marked incomplete (the run it stopped ends with its folder marked interrupted).
+// CAMPAIGN_TEST_DIR is shared by the ctest entries (fixtures).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -142,8 +143,11 @@ TEST(CampaignRuns, SigtermStopsTheRunsAndReportsTheFinishedOnesAsIncomplete) {
   EXPECT_FALSE(j["runs"][1]["finished"]);
   EXPECT_THAT(read(out / "campaign.md"), HasSubstr("**INCOMPLETE**"));
   EXPECT_THAT(read(out / "campaign.md"), HasSubstr("interrupted"));
-  EXPECT_FALSE(fs::exists(out / "runs" / "mine_entrance_short_s1_vio_only" / "map.bt"))
-      << "the child was stopped before it finished";
+  // The child was stopped before it finished: it wrote its folder, marked interrupted, and the
+  // campaign counts it as not finished (a resumed campaign makes it again).
+  const fs::path stopped = out / "runs" / "mine_entrance_short_s1_vio_only" / "summary.json";
+  ASSERT_TRUE(fs::exists(stopped));
+  EXPECT_EQ(nlohmann::json::parse(read(stopped))["interrupted"], "SIGTERM");
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // and no discontinuity at switches.
 #include <gtest/gtest.h>
 
+#include <csignal>
+
 #include "apps/replay/replay_config.hpp"
 #include "apps/replay/replay_runner.hpp"
 #include "tests/support/data_dir.hpp"
@@ -62,4 +64,30 @@ TEST(ReplayEuroc, V1_01_FiguresHold) {
 TEST(ReplayEuroc, V1_02_FiguresHold) {
   HERO_REQUIRE_DATA_PATH(dir, "euroc/V1_02_medium/estimates/vislam_realtime_run0.tum");
   checkSequence("v1_02_medium");
+}
+
+// A stop request (what hero replay's SIGINT / SIGTERM handler sets) ends the replay at the next
+// message; the result covers what was replayed and says why it ended.
+TEST(ReplayEuroc, AStopRequestEndsTheReplayAtTheNextMessage) {
+  HERO_REQUIRE_DATA_PATH(dir, "euroc/V1_01_easy/estimates/vislam_realtime_run0.tum");
+  const ReplayConfig c = loadReplayConfig(
+      std::string(HERO_SOURCE_DIR) + "/missions/replay/v1_01_easy.yaml", hero::test::dataDir());
+  const ReplayInputs inputs = loadReplayInputs(c);
+  const ReplayResult full = runReplay(c, inputs);
+  hero::StopFlag stop = 0;
+  int progress_calls = 0;
+  // The second progress call comes after 20,000 messages: ask to stop there.
+  const ReplayResult stopped = runReplay(
+      c, inputs,
+      [&](double) {
+        if (++progress_calls == 2) stop = SIGINT;
+      },
+      &stop);
+  EXPECT_EQ(full.stop_request, 0);
+  EXPECT_EQ(stopped.stop_request, SIGINT);
+  EXPECT_EQ(progress_calls, 2);
+  EXPECT_LT(stopped.end_us, full.end_us);
+  EXPECT_GT(stopped.output.size(), 0u);
+  EXPECT_LT(stopped.output.size(), full.output.size());
+  EXPECT_EQ(stopped.start_us, full.start_us);
 }
