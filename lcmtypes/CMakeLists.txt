@@ -9,6 +9,13 @@ set(hero_lcm_files
   reinit_request_t.lcm
   resiliency_event_t.lcm
   bt_event_t.lcm
+  vehicle_command_t.lcm
+  vehicle_status_t.lcm
+  attitude_aid_t.lcm
+  lidar_scan_t.lcm
+  tree_reinit_t.lcm
+  process_status_t.lcm
+  operator_command_t.lcm
 )
 set(hero_lcm_generated_dir ${CMAKE_BINARY_DIR}/generated)
 

@@ -17,49 +17,21 @@
 //
 // Without a mission (StackConfig::mission absent) there is no tree and no mobility services: the
 // caller scripts every setpoint (`hero fly`).
-#include <Eigen/Geometry>
-
+//
+// It is the EstimatorStep (the logic) and the ExecutiveStep (tree, mobility stack, controller)
+// wired together in one process: the tree's re-inits go straight to the logic, the controller's
+// motors-off to setAtRest. Onboard the two halves are separate processes on the bus.
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 
-#include "controllers/attitude_estimator.hpp"
-#include "controllers/control_output.hpp"
-#include "controllers/control_setpoint.hpp"
-#include "controllers/controller_params.hpp"
-#include "estimation/hero_state.hpp"
 #include "estimation/stream_config.hpp"
-#include "estimation/time.hpp"
-#include "executive/bt/status.hpp"
-#include "planners/services/mobility_stack.hpp"
-
-namespace pcl {
-template <typename PointT>
-class PointCloud;
-}
-namespace hero::estimation {
-struct LidarPoint;
-struct OdometrySample;
-struct ImuSample;
-struct ResiliencyEvent;
-struct ReinitRequest;
-}  // namespace hero::estimation
-namespace hero::bt {
-class NodeRegistry;
-class Tree;
-}  // namespace hero::bt
+#include "runtime/estimator_step.hpp"
+#include "runtime/executive_step.hpp"
 
 namespace hero::runtime {
-
-// The mission half of the stack: the tree and the mobility services its actions command.
-struct MissionConfig {
-  std::string tree_path;  // the mission tree (XML), loaded with the HeRO domain nodes
-  double tick_rate_hz = 10.0;
-  planners::MobilityStackParams stack;  // its T_body_sensor places the LiDAR scans
-};
 
 struct StackConfig {
   estimation::ResiliencyConfig resiliency;
@@ -67,35 +39,6 @@ struct StackConfig {
   controllers::ControllerParams controller;
   std::optional<MissionConfig> mission;  // absent: every setpoint is scripted by the caller
 };
-
-// What estimate() returns; valid until the next call into the StackStep.
-struct Estimate {
-  const estimation::HeroState* state = nullptr;
-  // Produced since the previous estimate(), in order (a tree's re-init request of the previous
-  // period shows up here, as the logic logged it then).
-  std::span<const estimation::ResiliencyEvent> events;
-  std::span<const estimation::ReinitRequest> reinit_requests;
-};
-
-// What the vehicle side tells act() about itself.
-struct ActInputs {
-  controllers::ContactHint contact;          // a landing-gear switch, when it has one
-  controllers::AutopilotAttitude autopilot;  // the autopilot's own attitude (valid=false: none)
-  const controllers::ControlSetpoint* scripted = nullptr;  // set: fly this, not the tree's
-};
-
-struct Command {
-  controllers::ControlSetpoint setpoint;  // what the controller flew
-  controllers::ControlOutput output;      // thrust, torques, motors armed
-  // HeRO's attitude (and velocity and specific force when Good) for the autopilot's estimator,
-  // present while HeRO vouches for the attitude.
-  std::optional<controllers::AttitudeAid> aid;
-  bool ticked = false;  // the tree was ticked in this period
-};
-
-// HeRO's aid to an autopilot's attitude estimator: present while the attitude is Good.
-std::optional<controllers::AttitudeAid> attitudeAidOf(const estimation::HeroState& state,
-                                                      double gravity_m_s2);
 
 class StackStep {
  public:
@@ -125,23 +68,11 @@ class StackStep {
   int streamIndex(std::string_view name) const;
   int imuSourceIndex(std::string_view name) const;
 
-  // The mission half (null / nothing without a mission).
-  bool hasMission() const;
-  bt::Tree* tree();
-  const bt::Tree* tree() const;
-  // The registry the tree was built from (for a Groot2 log's node models).
-  const bt::NodeRegistry* registry() const;
-  planners::MobilityStack* mobility();
-  const planners::MobilityStack* mobility() const;
-  // The tree's status after its latest tick (Idle before the first).
-  bt::NodeStatus treeStatus() const;
-  // When the tree finished (SUCCESS or FAILURE) or stopped on a TickError; it is not ticked again.
-  std::optional<TimeUs> treeEndUs() const;
-  // A TickError stopped the tree, and its message ("" when none).
-  bool tickFailed() const;
-  const std::string& tickError() const;
-  std::uint64_t ticks() const;
-  int treeReinitRequests() const;  // the tree's RequestReinit calls that reached the logic
+  // The two halves: the tree, the mobility stack and the tick figures are the executive's.
+  EstimatorStep& estimator();
+  const EstimatorStep& estimator() const;
+  ExecutiveStep& executive();
+  const ExecutiveStep& executive() const;
 
  private:
   struct Impl;

@@ -97,14 +97,15 @@ struct ExploreRun::Impl final : fly::SimClient {
       : m(mission),
         stack_step(stackConfigOf(m)),
         loop(m.sim, world, true, stack_step),
-        stack(*stack_step.mobility()),
-        tree(*stack_step.tree()),
+        stack(*stack_step.executive().mobility()),
+        tree(*stack_step.executive().tree()),
         lcm_log(out.lcm_log.empty() ? nullptr
                                     : std::make_unique<RunLcmLog>(out.lcm_log, streamNames(m))),
         recorder(lcm_log.get()) {
     tree.addObserver(&recorder);
     if (!out.btlog.empty()) {
-      btlog = std::make_unique<bt::BtlogWriter>(tree, *stack_step.registry(), out.btlog);
+      btlog =
+          std::make_unique<bt::BtlogWriter>(tree, *stack_step.executive().registry(), out.btlog);
       tree.addObserver(btlog.get());
     }
     rows.reserve(
@@ -128,8 +129,8 @@ struct ExploreRun::Impl final : fly::SimClient {
       touchdowns.push_back(*s.last_touchdown);
     }
     // A TickError stops the tree and the run; the vehicle kept the last command's setpoint.
-    if (loop.crashed() || loop.timeUp() || stack_step.tickFailed()) done = true;
-    const std::optional<TimeUs> tree_end_us = stack_step.treeEndUs();
+    if (loop.crashed() || loop.timeUp() || stack_step.executive().tickFailed()) done = true;
+    const std::optional<TimeUs> tree_end_us = stack_step.executive().treeEndUs();
     if (tree_end_us && loop.now() - *tree_end_us >= static_cast<TimeUs>(m.end_hold_s * 1e6)) {
       done = true;
     }
@@ -259,12 +260,13 @@ ExploreResult ExploreRun::result() const {
   r.crashed = loop.crashed();
   r.crash = loop.truth().crash;
   r.landed = loop.truth().landed && !loop.controllerStatus().motors_armed;
-  r.tree_status = d.stack_step.tickFailed() ? "ERROR" : bt::toString(d.stack_step.treeStatus());
-  r.tree_error = d.stack_step.tickError();
-  if (const std::optional<TimeUs> end_us = d.stack_step.treeEndUs()) {
+  const runtime::ExecutiveStep& executive = d.stack_step.executive();
+  r.tree_status = executive.tickFailed() ? "ERROR" : bt::toString(executive.treeStatus());
+  r.tree_error = executive.tickError();
+  if (const std::optional<TimeUs> end_us = executive.treeEndUs()) {
     r.tree_end_s = static_cast<double>(*end_us) * 1e-6;
   }
-  r.ticks = d.stack_step.ticks();
+  r.ticks = executive.ticks();
   r.actions = d.recorder.spans(r.sim_time_s);
   for (const ActionSpan& a : r.actions) {
     r.action_seconds[a.action] += a.end_s - a.start_s;
@@ -276,7 +278,7 @@ ExploreResult ExploreRun::result() const {
       recoveries != nullptr && recoveries->has_value && recoveries->type == bt::ValueType::Int
           ? static_cast<int>(recoveries->value.i)
           : -1;
-  r.tree_reinit_requests = d.stack_step.treeReinitRequests();
+  r.tree_reinit_requests = executive.treeReinitRequests();
 
   // The map against the truth: every known-free leaf's centre in the world, weighted by its voxels.
   const maps::OccupancyMap& map = d.stack.map();

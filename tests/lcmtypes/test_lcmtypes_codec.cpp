@@ -6,10 +6,17 @@
 #include <cstdint>
 #include <hero_lcm/hero_state_t.hpp>
 #include <hero_lcm/imu_t.hpp>
+#include <hero_lcm/lidar_scan_t.hpp>
 #include <hero_lcm/odometry_t.hpp>
 #include <hero_lcm/reinit_request_t.hpp>
 #include <hero_lcm/resiliency_event_t.hpp>
+#include <hero_lcm/tree_reinit_t.hpp>
+#include <hero_lcm/vehicle_command_t.hpp>
+#include <limits>
+#include <string>
 #include <vector>
+
+#include "controllers/control_setpoint.hpp"
 
 namespace {
 
@@ -162,6 +169,48 @@ TEST(LcmTypes, ReinitRequestAndEventRoundTrip) {
   EXPECT_EQ(de.from_state, hero_lcm::stream_status_t::STATE_HEALTHY);
   EXPECT_EQ(de.to_state, hero_lcm::stream_status_t::STATE_FAILED);
   EXPECT_EQ(de.reason, "jump");
+}
+
+// The onboard boundary: a scan's variable-length grid and a tree re-init's names survive, and the
+// command's modes are the controller's.
+TEST(LcmTypes, OnboardBoundaryMessagesRoundTrip) {
+  hero_lcm::lidar_scan_t scan{};
+  scan.utime = 100'000;
+  scan.rings = 2;
+  scan.columns = 3;
+  scan.elevation_rad = {-0.2F, 0.2F};
+  scan.azimuth_start_rad = -3.0F;
+  scan.azimuth_step_rad = 2.0F;
+  scan.num_ranges = 6;
+  scan.range_m = {1.0F, 2.0F, std::numeric_limits<float>::quiet_NaN(), 4.0F, 5.0F, 6.0F};
+  scan.body_to_sensor[15] = 1.0;
+  const auto ds = decode<hero_lcm::lidar_scan_t>(encode(scan));
+  EXPECT_EQ(ds.rings, 2);
+  EXPECT_EQ(ds.columns, 3);
+  ASSERT_EQ(ds.range_m.size(), 6u);
+  EXPECT_TRUE(std::isnan(ds.range_m[2]));
+  EXPECT_EQ(ds.range_m[5], 6.0F);
+  EXPECT_EQ(ds.elevation_rad[1], 0.2F);
+  EXPECT_EQ(ds.body_to_sensor[15], 1.0);
+
+  hero_lcm::tree_reinit_t reinit{};
+  reinit.utime = 7;
+  reinit.failed = true;
+  reinit.num_names = 2;
+  reinit.names = {"vio", "lio"};
+  const auto dr = decode<hero_lcm::tree_reinit_t>(encode(reinit));
+  EXPECT_TRUE(dr.failed);
+  EXPECT_EQ(dr.names, (std::vector<std::string>{"vio", "lio"}));
+
+  using hero::controllers::ControlMode;
+  using hero_lcm::vehicle_command_t;
+  EXPECT_EQ(vehicle_command_t::MODE_IDLE, static_cast<int>(ControlMode::Idle));
+  EXPECT_EQ(vehicle_command_t::MODE_TAKEOFF, static_cast<int>(ControlMode::Takeoff));
+  EXPECT_EQ(vehicle_command_t::MODE_POSITION, static_cast<int>(ControlMode::Position));
+  EXPECT_EQ(vehicle_command_t::MODE_VELOCITY, static_cast<int>(ControlMode::Velocity));
+  EXPECT_EQ(vehicle_command_t::MODE_ALTITUDE_HOLD, static_cast<int>(ControlMode::AltitudeHold));
+  EXPECT_EQ(vehicle_command_t::MODE_ATTITUDE_LAND, static_cast<int>(ControlMode::AttitudeLand));
+  EXPECT_EQ(vehicle_command_t::MODE_OPEN_LOOP_LAND, static_cast<int>(ControlMode::OpenLoopLand));
 }
 
 TEST(LcmTypes, DecoderRefusesOtherTypesAndShortBuffers) {

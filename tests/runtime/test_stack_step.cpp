@@ -127,16 +127,16 @@ TEST(StackStep, TheTreeIsTickedInTheFirstPeriodAndThenAtItsRate) {
   for (std::size_t k = 1; k < ticked_at.size(); ++k) {
     EXPECT_EQ(ticked_at[k], static_cast<TimeUs>(k) * 100'000) << k;
   }
-  EXPECT_EQ(rig.stack.ticks(), 11U);
-  EXPECT_EQ(rig.stack.treeStatus(), bt::NodeStatus::Running);
-  EXPECT_FALSE(rig.stack.treeEndUs());
+  EXPECT_EQ(rig.stack.executive().ticks(), 11U);
+  EXPECT_EQ(rig.stack.executive().treeStatus(), bt::NodeStatus::Running);
+  EXPECT_FALSE(rig.stack.executive().treeEndUs());
 }
 
 TEST(StackStep, ATreesReinitRequestReachesTheLogicAndIsReportedByTheNextEstimateOnly) {
   Rig rig(writeTree("reinit", "<Sequence><RequestReinit streams=\"s1\"/><Hover/></Sequence>"));
   ASSERT_TRUE(rig.period().ticked);  // the tree asks here, after this period's estimate
   EXPECT_FALSE(rig.reported("s1"));
-  EXPECT_EQ(rig.stack.treeReinitRequests(), 1);
+  EXPECT_EQ(rig.stack.executive().treeReinitRequests(), 1);
   rig.period();
   EXPECT_TRUE(rig.reported("s1"));
   bool logged = false;
@@ -149,7 +149,7 @@ TEST(StackStep, ATreesReinitRequestReachesTheLogicAndIsReportedByTheNextEstimate
 TEST(StackStep, AScriptedSetpointIsFlownInsteadOfTheTreesAndTheTreeIsNotTicked) {
   Rig rig(writeTree("scripted", "<Takeoff height_m=\"1.5\"/>"));
   rig.untilPositionGood();
-  EXPECT_EQ(rig.stack.ticks(), 0U);
+  EXPECT_EQ(rig.stack.executive().ticks(), 0U);
   controllers::ControlSetpoint hover;
   hover.mode = controllers::ControlMode::Position;
   const Command scripted = rig.period(&hover);
@@ -163,9 +163,9 @@ TEST(StackStep, AScriptedSetpointIsFlownInsteadOfTheTreesAndTheTreeIsNotTicked) 
 
 TEST(StackStep, WithoutAMissionEverySetpointIsTheCallers) {
   Rig rig(std::nullopt);
-  EXPECT_FALSE(rig.stack.hasMission());
-  EXPECT_EQ(rig.stack.tree(), nullptr);
-  EXPECT_EQ(rig.stack.mobility(), nullptr);
+  EXPECT_FALSE(rig.stack.executive().hasMission());
+  EXPECT_EQ(rig.stack.executive().tree(), nullptr);
+  EXPECT_EQ(rig.stack.executive().mobility(), nullptr);
   rig.stack.addScan(wallAhead(), rig.t);  // ignored
   const Command idle = rig.period();
   EXPECT_FALSE(idle.ticked);
@@ -193,12 +193,12 @@ TEST(StackStep, ATickErrorStopsTheTreeAndTheStackGoesOn) {
   Rig rig(writeTree("error", "<RequestReinit streams=\"no_such_stream\"/>"));
   const Command first = rig.period();
   EXPECT_TRUE(first.ticked);
-  EXPECT_TRUE(rig.stack.tickFailed());
-  EXPECT_NE(rig.stack.tickError().find("no_such_stream"), std::string::npos)
-      << rig.stack.tickError();
-  ASSERT_TRUE(rig.stack.treeEndUs());
-  EXPECT_EQ(*rig.stack.treeEndUs(), rig.t);
-  EXPECT_EQ(rig.stack.ticks(), 0U);
+  EXPECT_TRUE(rig.stack.executive().tickFailed());
+  EXPECT_NE(rig.stack.executive().tickError().find("no_such_stream"), std::string::npos)
+      << rig.stack.executive().tickError();
+  ASSERT_TRUE(rig.stack.executive().treeEndUs());
+  EXPECT_EQ(*rig.stack.executive().treeEndUs(), rig.t);
+  EXPECT_EQ(rig.stack.executive().ticks(), 0U);
   for (int i = 0; i < 40; ++i) EXPECT_FALSE(rig.period().ticked);
 }
 
@@ -206,11 +206,11 @@ TEST(StackStep, ScansAreMappedAtHerosPoseOnlyWhileThePositionIsGood) {
   Rig rig(writeTree("scans", "<Hover/>"));
   rig.period();
   rig.stack.addScan(wallAhead(), rig.t);
-  EXPECT_EQ(rig.stack.mobility()->stats().scans_inserted, 0U);
-  EXPECT_EQ(rig.stack.mobility()->stats().scans_not_mapped, 1U);
+  EXPECT_EQ(rig.stack.executive().mobility()->stats().scans_inserted, 0U);
+  EXPECT_EQ(rig.stack.executive().mobility()->stats().scans_not_mapped, 1U);
   rig.untilPositionGood();
   rig.stack.addScan(wallAhead(), rig.t);
-  EXPECT_EQ(rig.stack.mobility()->stats().scans_inserted, 1U);
+  EXPECT_EQ(rig.stack.executive().mobility()->stats().scans_inserted, 1U);
 }
 
 }  // namespace
