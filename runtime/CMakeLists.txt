@@ -4,4 +4,5 @@ add_library(hero_runtime estimator_step.cpp executive_step.cpp stack_step.cpp)
 hero_target_defaults(hero_runtime)
 target_link_libraries(hero_runtime
   PUBLIC hero_estimation hero_controllers hero_planners_services hero_executive hero_mobility_services
-  PRIVATE hero_bt_xml hero_bt_domain)
+         hero_bt_domain
+  PRIVATE hero_bt_xml)

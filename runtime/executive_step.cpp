@@ -62,15 +62,18 @@ struct Mission {
     bt::domain::declareHeroEntries(options);
     tree = bt::loadTreeFromFile(config.tree_path, registry, clock, options);
     writer = std::make_unique<bt::domain::HeroBlackboardWriter>(tree->rootBlackboard());
+    outside_writer = std::make_unique<bt::domain::OutsideInputsWriter>(tree->rootBlackboard());
   }
 
   // Ticks the tree when a tick is due and it has not finished; true when it was ticked.
-  bool tickIfDue(const estimation::HeroState& state, TimeUs t) {
+  bool tickIfDue(const estimation::HeroState& state, const bt::domain::OutsideInputs& outside,
+                 TimeUs t) {
     if (end_us || t < next_tick_us) return false;
     next_tick_us += tick_period_us;
     clock.set(t);
     reinit.setNow(t);
     writer->write(state, t);
+    outside_writer->write(outside);
     try {
       status = tree->tickOnce();
     } catch (const bt::TickError& e) {
@@ -91,6 +94,7 @@ struct Mission {
   bt::NodeRegistry registry;
   std::unique_ptr<bt::Tree> tree;
   std::unique_ptr<bt::domain::HeroBlackboardWriter> writer;
+  std::unique_ptr<bt::domain::OutsideInputsWriter> outside_writer;
   Eigen::Isometry3d T_body_sensor;
   TimeUs tick_period_us = 100'000, next_tick_us = 0;
   bt::NodeStatus status = bt::NodeStatus::Idle;
@@ -154,7 +158,7 @@ Command ExecutiveStep::act(TimeUs now_us, const estimation::HeroState& state,
   if (inputs.scripted != nullptr) {
     command.setpoint = *inputs.scripted;
   } else if (d.mission) {
-    command.ticked = d.mission->tickIfDue(state, now_us);
+    command.ticked = d.mission->tickIfDue(state, inputs.outside, now_us);
     // The controller's status after its previous update.
     command.setpoint = d.mission->stack.step(now_us, state, d.controller.status());
   }

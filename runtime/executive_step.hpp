@@ -7,7 +7,8 @@
 //
 // act(now, state, inputs), once per control period:
 //   1. when a tick is due and the tree has not finished: the tree's clock gets now, the
-//      HeroBlackboardWriter writes the state to the blackboard, and the tree is ticked once (its
+//      HeroBlackboardWriter writes the state and the OutsideInputsWriter the inputs' battery,
+//      armed state and operator command to the blackboard, and the tree is ticked once (its
 //      actions start and stop commands on the mobility stack and may ask for re-inits);
 //   2. the setpoint: the caller's scripted one when given (the tree is not ticked), else the
 //      mobility stack's step with the controller's status of its previous update, else Idle;
@@ -28,6 +29,7 @@
 #include "estimation/hero_state.hpp"
 #include "estimation/time.hpp"
 #include "executive/bt/status.hpp"
+#include "executive/domain/outside_inputs.hpp"
 #include "mobility_services/service_interfaces.hpp"
 #include "planners/services/mobility_stack.hpp"
 
@@ -63,6 +65,9 @@ struct ActInputs {
   controllers::ContactHint contact;          // a landing-gear switch, when it has one
   controllers::AutopilotAttitude autopilot;  // the autopilot's own attitude (valid=false: none)
   const controllers::ControlSetpoint* scripted = nullptr;  // set: fly this, not the tree's
+  // Battery, armed state and the operator's command, written to the tree's blackboard before each
+  // tick (executive/domain/outside_inputs.hpp).
+  bt::domain::OutsideInputs outside;
 };
 
 struct Command {

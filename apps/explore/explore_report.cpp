@@ -1,5 +1,6 @@
 #include "apps/explore/explore_report.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "apps/explore/explore_plot.hpp"
@@ -20,6 +21,8 @@ std::string summaryJson(const ExploreMission& mission, const ExploreResult& r) {
   j["sim_time_s"] = r.sim_time_s;
   // Only a run stopped early has the key: what stopped it.
   if (r.stop_request != 0) j["interrupted"] = stopRequestName(r.stop_request);
+  // Only a mission with a battery model has the key.
+  if (std::isfinite(r.battery_fraction)) j["battery_fraction"] = r.battery_fraction;
   j["crashed"] = r.crashed;
   j["crash"] = fly::crashJson(r.crash);
   j["landed"] = r.landed;

@@ -353,6 +353,7 @@ ExploreResult ExploreRun::result() const {
   r.lcm_messages = d.lcm_log ? d.lcm_log->messages() : 0;
   r.rows = d.rows;
   r.stop_request = d.stop_request;
+  r.battery_fraction = loop.batteryFraction();
   return r;
 }
 

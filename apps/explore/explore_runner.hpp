@@ -92,6 +92,8 @@ struct ExploreResult {
   std::vector<std::string> event_log;
   std::vector<std::string> stream_names;
   std::vector<ExploreRow> rows;
+  // The battery's state of charge at the end (NaN without a `battery:` model).
+  double battery_fraction = 0.0;
   // Non-zero: the run was stopped early by this request (the signal number from hero's commands);
   // everything above covers the run up to then.
   int stop_request = 0;

@@ -235,6 +235,35 @@ FlyMission parseSimMission(const std::string& yaml_text, const std::string& file
     s.number("aid_gain", m.autopilot_estimator.aid_gain, 1e-3, 100.0);
     s.number("bias_gain", m.autopilot_estimator.bias_gain, 1e-4, 100.0);
   });
+  r.section("battery", [&](Reader& s) {
+    sim::BatteryParams b;
+    s.number("capacity_wh", b.capacity_wh, 1e-3, 1e5);
+    s.number("initial_fraction", b.initial_fraction, 0.0, 1.0);
+    s.number("rotor_radius_m", b.rotor_radius_m, 0.01, 5.0);
+    s.number("figure_of_merit", b.figure_of_merit, 0.05, 1.0);
+    s.number("air_density_kg_m3", b.air_density_kg_m3, 0.1, 10.0);
+    s.number("avionics_w", b.avionics_w, 0.0, 1e4);
+    m.battery = b;
+  });
+  r.list("operator", [&](Reader& s, std::size_t) {
+    OperatorEvent e;
+    s.number("at_s", e.at_s, 0.0, 86400.0);
+    const std::string command = s.text("command", true);
+    if (command == "abort") {
+      e.command = bt::domain::OperatorCommand::Abort;
+    } else if (command == "return_home") {
+      e.command = bt::domain::OperatorCommand::ReturnHome;
+    } else if (command == "resume") {
+      e.command = bt::domain::OperatorCommand::Resume;
+    } else {
+      s.failKey(s.get("command"), "command",
+                "expected abort, return_home or resume, got '" + command + "'");
+    }
+    if (!m.operator_commands.empty() && e.at_s < m.operator_commands.back().at_s) {
+      s.failKey(s.get("at_s"), "at_s", "operator commands must be in time order");
+    }
+    m.operator_commands.push_back(e);
+  });
   if (with_setpoints) {
     r.list("setpoints",
            [&](Reader& s, std::size_t i) { m.segments.push_back(parseSegment(s, i)); });

@@ -17,10 +17,12 @@
 #include "controllers/attitude_estimator.hpp"
 #include "controllers/controller_params.hpp"
 #include "estimation/stream_config.hpp"
+#include "executive/domain/outside_inputs.hpp"
 #include "planners/local/wall_follower.hpp"
 #include "sim/environment/environment.hpp"
 #include "sim/odometry/emulated_stream.hpp"
 #include "sim/sensors/imu_model.hpp"
+#include "sim/vehicle/battery_model.hpp"
 #include "sim/vehicle/quadrotor_params.hpp"
 
 namespace hero::fly {
@@ -88,6 +90,12 @@ struct ImuSpec {
   Eigen::Vector3d initial_accel_bias_m_s2 = Eigen::Vector3d::Zero();
 };
 
+// One scripted operator command of a mission.
+struct OperatorEvent {
+  double at_s = 0.0;
+  bt::domain::OperatorCommand command = bt::domain::OperatorCommand::None;
+};
+
 struct FlyMission {
   std::string name;
   std::string source;      // the mission file
@@ -116,6 +124,12 @@ struct FlyMission {
   sim::QuadrotorParams vehicle;
   controllers::ControllerParams controller;
   std::vector<Segment> segments;
+  // `battery: {capacity_wh, ...}`: the vehicle's battery (sim/vehicle/battery_model.hpp), its state
+  // of charge on the tree's blackboard (`battery_fraction`). Absent: unknown (NaN).
+  std::optional<sim::BatteryParams> battery;
+  // `operator: [{at_s, command}]`: an operator's commands (abort, return_home, resume) at these
+  // simulated times, in order, on the tree's blackboard (`operator_command`).
+  std::vector<OperatorEvent> operator_commands;
 };
 
 // Parses a mission; `file` labels messages and relative paths (the world) resolve against its

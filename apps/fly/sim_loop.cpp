@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 
 #include "controllers/attitude_estimator.hpp"
 #include "estimation/imu/so3.hpp"
@@ -105,6 +107,7 @@ struct SimLoop::Impl {
       lidar_period_us = periodUs(lidar->params().rate_hz);
     }
     max_us = static_cast<TimeUs>(m.max_duration_s * 1e6);
+    if (m.battery) battery.emplace(*m.battery);
   }
 
   double heightAboveFloor() const {
@@ -120,8 +123,9 @@ struct SimLoop::Impl {
       crashed = true;
       return;
     }
-    const double thrust_over_weight =
-        quad.totalThrust(state.motor_speed_rad_s) / (m.vehicle.mass_kg * m.vehicle.gravity_m_s2);
+    const double thrust_n = quad.totalThrust(state.motor_speed_rad_s);
+    const double thrust_over_weight = thrust_n / (m.vehicle.mass_kg * m.vehicle.gravity_m_s2);
+    if (battery) battery->step(thrust_n, static_cast<double>(kStepUs) * 1e-6);
     const double height = heightAboveFloor();
     env.step(t, state.p_world, std::max(0.0, height), thrust_over_weight);
     const sim::EnvironmentConditions here = env.at(state.p_world);
@@ -234,7 +238,20 @@ struct SimLoop::Impl {
     // it, from its next IMU reading on).
     if (autopilot_imu >= 0) inputs.autopilot = autopilot_estimator.output(t);
     inputs.scripted = scripted ? &*scripted : nullptr;
+    // What the vehicle and the operator tell the tree (NaN: no battery model).
+    inputs.outside.battery_fraction =
+        battery ? battery->fraction() : std::numeric_limits<double>::quiet_NaN();
+    inputs.outside.vehicle_armed = motors_armed;
+    while (next_operator < m.operator_commands.size() &&
+           static_cast<double>(t) * 1e-6 >= m.operator_commands[next_operator].at_s) {
+      operator_command = m.operator_commands[next_operator].command;
+      operator_command_us = t;
+      ++next_operator;
+    }
+    inputs.outside.operator_command = operator_command;
+    inputs.outside.operator_command_us = operator_command_us;
     const runtime::Command command = stack.act(t, inputs);
+    motors_armed = command.output.motors_armed;
     if (autopilot_imu >= 0 && command.aid) autopilot_estimator.aid(*command.aid);
     wrench.thrust_n = command.output.thrust_n;
     wrench.torque_body_nm = command.output.torque_body_nm;
@@ -278,6 +295,12 @@ struct SimLoop::Impl {
   Eigen::Vector3d error_t = Eigen::Vector3d::Zero();
   std::vector<std::string> event_log;
   int switches = 0, reinit_requests = 0, events = 0;
+
+  std::optional<sim::BatteryModel> battery;
+  bool motors_armed = false;  // the controller's output of the previous period
+  std::size_t next_operator = 0;
+  bt::domain::OperatorCommand operator_command = bt::domain::OperatorCommand::None;
+  TimeUs operator_command_us = 0;
 };
 
 SimLoop::SimLoop(const FlyMission& mission, const sim::MineWorld& world, bool with_lidar,
@@ -338,6 +361,9 @@ Eigen::Matrix3d SimLoop::missionRotation() const {
 }
 double SimLoop::dustHere() const {
   return impl_->dust_here;
+}
+double SimLoop::batteryFraction() const {
+  return impl_->battery ? impl_->battery->fraction() : std::numeric_limits<double>::quiet_NaN();
 }
 double SimLoop::maxPositionErrorM() const {
   return impl_->max_position_error_m;

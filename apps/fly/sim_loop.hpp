@@ -110,6 +110,8 @@ class SimLoop {
   Eigen::Vector3d missionOrigin() const;
   Eigen::Matrix3d missionRotation() const;
   double dustHere() const;
+  // The battery's state of charge, 0..1 (NaN without a `battery:` model).
+  double batteryFraction() const;
 
   // Largest distance between the estimate and the truth (mission frame) while HeRO called the
   // position Good.

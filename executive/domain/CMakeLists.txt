@@ -4,6 +4,7 @@
 add_library(hero_bt_domain
   hero_entries.cpp
   hero_blackboard_writer.cpp
+  outside_inputs.cpp
   hero_enums.cpp
   choice_port.cpp
   service_watch.cpp

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "executive/domain/outside_inputs.hpp"
+
 namespace hero::bt::domain {
 
 namespace {
@@ -66,6 +68,11 @@ void declareHeroEntries(LoadOptions& options) {
   declareRootEntry(options, kHeroValidKey, ValueType::Bool, "HeRO");
   declareRootEntry(options, kHeroStampKey, ValueType::Int, "HeRO");
   declareRootEntry(options, kSelectedStreamKey, ValueType::Int, "HeRO");
+  // What comes from outside the stack (outside_inputs.hpp).
+  declareRootEntry(options, kBatteryFractionKey, ValueType::Double, "the executive");
+  declareRootEntry(options, kVehicleArmedKey, ValueType::Bool, "the executive");
+  declareRootEntry(options, kOperatorCommandKey, ValueType::Int, "the executive");
+  declareRootEntry(options, kOperatorCommandUsKey, ValueType::Int, "the executive");
 }
 
 Entry* heroEntry(Blackboard& bb, std::string_view key, ValueType type) {

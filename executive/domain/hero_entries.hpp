@@ -44,9 +44,9 @@ inline constexpr std::string_view kHeroValidKey = "hero_valid";      // Bool
 inline constexpr std::string_view kHeroStampKey = "hero_stamp_us";   // Int, µs
 inline constexpr std::string_view kSelectedStreamKey = "hero_selected_stream";  // Int, -1: none
 
-// Adds every key above, with its type, to options.root_entries, so scripts and ports of a tree
-// loaded with these options may use them. Throws std::invalid_argument when root_entries already
-// holds one of the keys with another type.
+// Adds every key above, with its type, and the outside inputs' keys (outside_inputs.hpp) to
+// options.root_entries, so scripts and ports of a tree loaded with these options may use them.
+// Throws std::invalid_argument when root_entries already holds one of the keys with another type.
 void declareHeroEntries(LoadOptions& options);
 
 // Adds one root entry to options.root_entries; std::invalid_argument naming `writer` (who writes

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 
+#include "executive/domain/outside_inputs.hpp"
 #include "mobility_services/mobility_service.hpp"
 
 namespace hero::bt::domain {
@@ -10,6 +11,9 @@ void registerHeroEnums(script::EnumRegistry& enums) {
   for (std::size_t i = 0; i < mobility::kMobilityServiceCount; ++i) {
     const auto s = static_cast<mobility::MobilityService>(i);
     enums.registerEnum(mobility::toString(s), static_cast<std::int64_t>(i));
+  }
+  for (std::size_t i = 0; i < kOperatorCommandCount; ++i) {
+    enums.registerEnum(toString(static_cast<OperatorCommand>(i)), static_cast<std::int64_t>(i));
   }
 }
 

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -317,4 +320,61 @@ TEST(ExploreDeepMine, ExploresTheLevelOneHubAndTheRingFliesHomeAndLandsThere) {
 }
 
 }  // namespace
+}  // namespace hero::explore
+
+namespace hero::explore {
+namespace {
+
+// A tree that explores until the battery falls below 60 %, then flies home and lands there.
+const char* kBatteryTree = R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <WaitForQuality service="Global" hold_msec="5000" timeout_msec="60000"/>
+      <Takeoff height_m="1.5"/>
+      <ReactiveFallback name="ExploreUntilLow">
+        <ScriptCondition name="BatteryLow" code="battery_fraction &lt; 0.6"/>
+        <ExploreGlobal/>
+      </ReactiveFallback>
+      <ReturnHome/>
+      <AttitudeLand name="LandAtHome"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
+)";
+
+}  // namespace
+
+// The battery reaches the tree: with 3 Wh (about 68 s of hover) and an exploration budget that
+// would last 200 s, the exploration is cut when the charge falls below 60 % (about 27 s after
+// take-off), and the vehicle flies home and lands there with charge left.
+TEST(ExploreBattery, ALowBatteryTurnsTheExplorationHome) {
+  const std::filesystem::path tree =
+      std::filesystem::temp_directory_path() / "hero_test_battery_tree.xml";
+  std::ofstream(tree) << kBatteryTree;
+  std::string text = fly::readMissionFile(kDir + "/mine_entrance_short.yaml");
+  const std::string shipped_tree = "tree: ../../trees/mine_exploration.xml";
+  const std::string budget = "exploration: {max_duration_s: 25";
+  ASSERT_NE(text.find(shipped_tree), std::string::npos);
+  ASSERT_NE(text.find(budget), std::string::npos);
+  text.replace(text.find(shipped_tree), shipped_tree.size(), "tree: " + tree.string());
+  text.replace(text.find(budget), budget.size(), "exploration: {max_duration_s: 200");
+  text += "battery: {capacity_wh: 3}\n";
+  const ExploreMission m = parseExploreMission(text, kDir + "/battery.yaml");
+  const ExploreResult r = flownWithoutACrash(m);
+  EXPECT_EQ(r.tree_status, "SUCCESS");
+  const auto explore = spansOf(r, "ExploreGlobal");
+  ASSERT_EQ(explore.size(), 1u);
+  EXPECT_EQ(explore[0]->status, "IDLE") << "halted by the low battery, not finished";
+  EXPECT_LT(explore[0]->end_s, 60.0);
+  const auto home = spansOf(r, "ReturnHome");
+  ASSERT_EQ(home.size(), 1u);
+  EXPECT_EQ(home[0]->status, "SUCCESS");
+  EXPECT_NEAR(home[0]->start_s, explore[0]->end_s, 0.11);
+  EXPECT_LT(lastTouchdownFromStart(m, r), 2.0);
+  EXPECT_GT(r.battery_fraction, 0.1) << "home with charge left";
+  EXPECT_LT(r.battery_fraction, 0.6);
+  std::printf("battery: exploration halted at %.1f s, home at %.1f s, %.3f left at %.1f s\n",
+              explore[0]->end_s, home[0]->end_s, r.battery_fraction, r.sim_time_s);
+}
+
 }  // namespace hero::explore

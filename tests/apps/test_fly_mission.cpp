@@ -205,5 +205,33 @@ TEST(FlyMission, AnImuNamedThatTheVehicleDoesNotCarryNamesTheLine) {
               HasSubstr("only a fault of sensor imu names an IMU"));
 }
 
+TEST(FlyMission, ABatteryAndOperatorCommandsForTheTree) {
+  const FlyMission m = parseFlyMission(mission("battery: {capacity_wh: 5, initial_fraction: 0.9}\n"
+                                               "operator:\n"
+                                               "  - {at_s: 30, command: return_home}\n"
+                                               "  - {at_s: 45, command: abort}\n" +
+                                               kLand),
+                                       kDir + "/t.yaml");
+  ASSERT_TRUE(m.battery);
+  EXPECT_DOUBLE_EQ(m.battery->capacity_wh, 5.0);
+  EXPECT_DOUBLE_EQ(m.battery->initial_fraction, 0.9);
+  EXPECT_DOUBLE_EQ(m.battery->figure_of_merit, 0.6) << "a default";
+  ASSERT_EQ(m.operator_commands.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.operator_commands[0].at_s, 30.0);
+  EXPECT_EQ(m.operator_commands[0].command, bt::domain::OperatorCommand::ReturnHome);
+  EXPECT_EQ(m.operator_commands[1].command, bt::domain::OperatorCommand::Abort);
+  const FlyMission plain = parseFlyMission(mission(kLand), kDir + "/t.yaml");
+  EXPECT_FALSE(plain.battery);
+  EXPECT_TRUE(plain.operator_commands.empty());
+  EXPECT_THAT(errorOf(mission("operator:\n  - {at_s: 3, command: land}\n" + kLand)),
+              HasSubstr("t.yaml:9: operator[0].command: expected abort, return_home or resume"));
+  EXPECT_THAT(errorOf(mission("operator:\n  - {at_s: 3, command: abort}\n"
+                              "  - {at_s: 2, command: resume}\n" +
+                              kLand)),
+              HasSubstr("t.yaml:10: operator[1].at_s: operator commands must be in time order"));
+  EXPECT_THAT(errorOf(mission("battery: {capacity_wh: 0}\n" + kLand)),
+              HasSubstr("t.yaml:8: battery.capacity_wh"));
+}
+
 }  // namespace
 }  // namespace hero::fly

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,7 @@ struct Rig {
     last_requests.assign(estimate.reinit_requests.begin(), estimate.reinit_requests.end());
     ActInputs inputs;
     inputs.scripted = scripted;
+    inputs.outside = outside;
     return stack.act(t, inputs);
   }
   // Periods until HeRO's estimate is valid with a Good position (scripted Idle meanwhile).
@@ -96,6 +98,7 @@ struct Rig {
   }
 
   StackStep stack;
+  bt::domain::OutsideInputs outside;  // what the vehicle and the operator say, every period
   TimeUs t = 0;
   std::vector<estimation::ResiliencyEvent> last_events;
   std::vector<estimation::ReinitRequest> last_requests;
@@ -211,6 +214,35 @@ TEST(StackStep, ScansAreMappedAtHerosPoseOnlyWhileThePositionIsGood) {
   rig.untilPositionGood();
   rig.stack.addScan(wallAhead(), rig.t);
   EXPECT_EQ(rig.stack.executive().mobility()->stats().scans_inserted, 1U);
+}
+
+}  // namespace
+
+namespace {
+
+const bt::Entry& entry(StackStep& stack, const char* key) {
+  const bt::Entry* e = stack.executive().tree()->rootBlackboard().get(key);
+  if (e == nullptr) throw std::runtime_error(std::string("no entry ") + key);
+  return *e;
+}
+
+TEST(StackStep, TheTreeReadsTheBatteryTheArmedStateAndTheOperatorsCommand) {
+  Rig rig(writeTree("outside",
+                    "<ReactiveSequence><Script code=\"low := battery_fraction &lt; 0.3; home := "
+                    "operator_command == OperatorReturnHome\"/><Hover/></ReactiveSequence>"));
+  rig.period();  // NaN battery (unknown): no comparison holds
+  EXPECT_FALSE(entry(rig.stack, "low").value.b);
+  EXPECT_FALSE(entry(rig.stack, "home").value.b);
+  EXPECT_TRUE(std::isnan(entry(rig.stack, "battery_fraction").value.d));
+  rig.outside.battery_fraction = 0.25;
+  rig.outside.vehicle_armed = true;
+  rig.outside.operator_command = bt::domain::OperatorCommand::ReturnHome;
+  rig.outside.operator_command_us = 42;
+  for (int i = 0; i < 20; ++i) rig.period();  // the next tick, 100 ms on
+  EXPECT_TRUE(entry(rig.stack, "low").value.b);
+  EXPECT_TRUE(entry(rig.stack, "home").value.b);
+  EXPECT_TRUE(entry(rig.stack, "vehicle_armed").value.b);
+  EXPECT_EQ(entry(rig.stack, "operator_command_us").value.i, 42);
 }
 
 }  // namespace

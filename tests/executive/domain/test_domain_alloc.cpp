@@ -1,7 +1,9 @@
-// Feeding HeRO's output to a tree and ticking it allocates nothing: the writer and the domain
+// Feeding HeRO's output (and the battery and the operator's command) to a tree and ticking it
+// allocates nothing: the writers and the domain
 // conditions go through entries bound at load time (the global operator new is replaced to count;
 // its own executable, so the counting new sees only this test).
 #include "domain_test_tree.hpp"
+#include "executive/domain/outside_inputs.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 namespace hero::bt::domain::testing {
@@ -15,6 +17,8 @@ TEST_F(DomainTreeTest, WritingAndTickingThroughRowChangesDoesNotAllocate) {
   <LandOpenLoop/>
 </ReactiveFallback>)");
   HeroBlackboardWriter writer(tree->rootBlackboard());
+  OutsideInputsWriter outside_writer(tree->rootBlackboard());
+  OutsideInputs outside;
   estimation::HeroState state;
   state.valid = true;
   const estimation::QualityVector rows[] = {kRow1, kRow2, kRow4, kImuFailed};
@@ -28,6 +32,9 @@ TEST_F(DomainTreeTest, WritingAndTickingThroughRowChangesDoesNotAllocate) {
     state.stamp_us += 20'000;
     state.quality = rows[i % 4];
     writer.write(state, 0);
+    outside.battery_fraction = 1.0 - 0.01 * i;
+    outside.operator_command = static_cast<OperatorCommand>(i % 4);
+    outside_writer.write(outside);
     ASSERT_EQ(tree->tickOnce(), NodeStatus::Running);
   }
   EXPECT_EQ(hero::test::allocationCount() - before, 0);

@@ -34,6 +34,11 @@ TEST(HeroEntries, DeclaresEveryKeyTheExecutiveWritesWithItsType) {
       {"service_zhold_since_us", ValueType::Int},
       {"service_attitude_since_us", ValueType::Int},
       {"service_open_loop_land_since_us", ValueType::Int},
+      // From outside the stack (outside_inputs.hpp).
+      {"battery_fraction", ValueType::Double},
+      {"vehicle_armed", ValueType::Bool},
+      {"operator_command", ValueType::Int},
+      {"operator_command_us", ValueType::Int},
   };
   EXPECT_EQ(options.root_entries, expected);
 }
