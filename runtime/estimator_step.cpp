@@ -1,11 +1,12 @@
 #include "runtime/estimator_step.hpp"
 
 #include "estimation/resiliency_logic.hpp"
+#include "mobility_services/logic_reinit_requester.hpp"
 
 namespace hero::runtime {
 
 struct EstimatorStep::Impl {
-  explicit Impl(const estimation::ResiliencyConfig& config) : logic(config) {}
+  explicit Impl(const estimation::ResiliencyConfig& config) : logic(config), requester(logic) {}
 
   // The events and requests the caller has had (from the last estimate()) leave the logic's logs;
   // what the logic logs after this is reported by the next estimate().
@@ -17,6 +18,7 @@ struct EstimatorStep::Impl {
   }
 
   estimation::ResiliencyLogic logic;
+  mobility::LogicReinitRequester requester;  // the tree's requests, with their reason
   Estimate estimate;
   bool reported = false;
 };
@@ -42,8 +44,8 @@ void EstimatorStep::setAtRest(bool at_rest) {
 
 int EstimatorStep::requestReinit(const mobility::ReinitSelection& selection, TimeUs now_us) {
   impl_->discardReported();
-  return impl_->logic.requestReinit(selection.failed, selection.names, now_us,
-                                    "requested by the mission (behavior tree)");
+  impl_->requester.setNow(now_us);
+  return impl_->requester.requestReinit(selection);
 }
 
 const Estimate& EstimatorStep::estimate(TimeUs now_us) {

@@ -52,7 +52,6 @@ struct Mission {
       : stack(config.stack),
         reinit(std::move(target)),
         registry(bt::defaultRegistry()),
-        T_body_sensor(config.stack.T_body_sensor),
         tick_period_us(static_cast<TimeUs>(std::llround(1e6 / config.tick_rate_hz))) {
     bt::domain::registerDomainNodes(registry);
     bt::domain::registerServiceNodes(registry,
@@ -95,7 +94,6 @@ struct Mission {
   std::unique_ptr<bt::Tree> tree;
   std::unique_ptr<bt::domain::HeroBlackboardWriter> writer;
   std::unique_ptr<bt::domain::OutsideInputsWriter> outside_writer;
-  Eigen::Isometry3d T_body_sensor;
   TimeUs tick_period_us = 100'000, next_tick_us = 0;
   bt::NodeStatus status = bt::NodeStatus::Idle;
   std::optional<TimeUs> end_us;
@@ -147,8 +145,9 @@ void ExecutiveStep::addScan(const pcl::PointCloud<estimation::LidarPoint>& cloud
     T_world_body.linear() = state.q_world_body.normalized().toRotationMatrix();
     T_world_body.translation() = state.p_world;
   }
-  impl_->mission->stack.onScan(cloud_sensor, T_world_body * impl_->mission->T_body_sensor, now_us,
-                               state.valid && state.quality.p);
+  planners::MobilityStack& stack = impl_->mission->stack;
+  stack.onScan(cloud_sensor, T_world_body * stack.params().T_body_sensor, now_us,
+               state.valid && state.quality.p);
 }
 
 Command ExecutiveStep::act(TimeUs now_us, const estimation::HeroState& state,

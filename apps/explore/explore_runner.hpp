@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -93,7 +94,7 @@ struct ExploreResult {
   std::vector<std::string> stream_names;
   std::vector<ExploreRow> rows;
   // The battery's state of charge at the end (NaN without a `battery:` model).
-  double battery_fraction = 0.0;
+  double battery_fraction = std::numeric_limits<double>::quiet_NaN();
   // Non-zero: the run was stopped early by this request (the signal number from hero's commands);
   // everything above covers the run up to then.
   int stop_request = 0;

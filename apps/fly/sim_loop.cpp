@@ -241,7 +241,7 @@ struct SimLoop::Impl {
     // What the vehicle and the operator tell the tree (NaN: no battery model).
     inputs.outside.battery_fraction =
         battery ? battery->fraction() : std::numeric_limits<double>::quiet_NaN();
-    inputs.outside.vehicle_armed = motors_armed;
+    inputs.outside.vehicle_armed = stack.controllerStatus().motors_armed;  // previous period's
     while (next_operator < m.operator_commands.size() &&
            static_cast<double>(t) * 1e-6 >= m.operator_commands[next_operator].at_s) {
       operator_command = m.operator_commands[next_operator].command;
@@ -251,7 +251,6 @@ struct SimLoop::Impl {
     inputs.outside.operator_command = operator_command;
     inputs.outside.operator_command_us = operator_command_us;
     const runtime::Command command = stack.act(t, inputs);
-    motors_armed = command.output.motors_armed;
     if (autopilot_imu >= 0 && command.aid) autopilot_estimator.aid(*command.aid);
     wrench.thrust_n = command.output.thrust_n;
     wrench.torque_body_nm = command.output.torque_body_nm;
@@ -297,7 +296,6 @@ struct SimLoop::Impl {
   int switches = 0, reinit_requests = 0, events = 0;
 
   std::optional<sim::BatteryModel> battery;
-  bool motors_armed = false;  // the controller's output of the previous period
   std::size_t next_operator = 0;
   bt::domain::OperatorCommand operator_command = bt::domain::OperatorCommand::None;
   TimeUs operator_command_us = 0;

@@ -16,9 +16,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
+
+#include "tests/support/text_file.hpp"
 
 extern char** environ;
 
@@ -29,13 +30,6 @@ using ::testing::HasSubstr;
 
 const fs::path kDir = CAMPAIGN_TEST_DIR;
 const std::string kHero = HERO_BINARY;
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Seed 1 draws the VIO crash at 15 s, seed 2 nothing (campaign seed 2).
 fs::path writeCampaign(const std::string& name, int seeds) {
@@ -64,7 +58,7 @@ TEST(CampaignRuns, TwoWorkersMakeEveryRunAndReport) {
   const fs::path file = writeCampaign("tiny", 2);
   ASSERT_EQ(run(kHero + " campaign " + file.string() + " --out " + out.string() + " -j 2 --quiet"),
             0);
-  const nlohmann::json j = nlohmann::json::parse(read(out / "campaign.json"));
+  const nlohmann::json j = nlohmann::json::parse(hero::test::readTextFile(out / "campaign.json"));
   EXPECT_TRUE(j["complete"]);
   EXPECT_EQ(j["runs_finished"], 4);
   ASSERT_EQ(j["seeds"].size(), 2u);
@@ -83,7 +77,7 @@ TEST(CampaignRuns, TwoWorkersMakeEveryRunAndReport) {
   EXPECT_EQ(vio["runs_with_failsafe_landing"], 1);
   EXPECT_EQ(vio["detected"], 1);
   EXPECT_LT(vio["detection_latency_s"]["max"].get<double>(), 0.5);
-  EXPECT_THAT(read(out / "campaign.md"), HasSubstr("Wall time"));
+  EXPECT_THAT(hero::test::readTextFile(out / "campaign.md"), HasSubstr("Wall time"));
   EXPECT_TRUE(fs::is_regular_file(out / "runs" / "mine_entrance_short_s1_hero" / "explore.log"));
 }
 
@@ -96,7 +90,7 @@ TEST(CampaignRuns, GnuParallelFromCommandsTxtGivesTheSameCampaignJson) {
   ASSERT_EQ(
       run(kHero + " campaign plan " + file.string() + " --out " + out.string() + " > /dev/null"),
       0);
-  const std::string commands = read(out / "commands.txt");
+  const std::string commands = hero::test::readTextFile(out / "commands.txt");
   EXPECT_EQ(std::count(commands.begin(), commands.end(), '\n'), 4);
   // parallel's exit status is the number of runs that did not exit 0: `hero explore` exits 3
   // when the tree did not succeed (the VIO-only run after its crash), which is an outcome, not a
@@ -105,9 +99,9 @@ TEST(CampaignRuns, GnuParallelFromCommandsTxtGivesTheSameCampaignJson) {
   EXPECT_GE(failed, 0);
   EXPECT_LE(failed, 4);
   ASSERT_EQ(run(kHero + " campaign report " + out.string() + " > /dev/null"), 0);
-  const std::string made_by_hero = read(kDir / "j2" / "campaign.json");
+  const std::string made_by_hero = hero::test::readTextFile(kDir / "j2" / "campaign.json");
   ASSERT_FALSE(made_by_hero.empty()) << "CampaignRuns.TwoWorkersMakeEveryRunAndReport first";
-  EXPECT_EQ(read(out / "campaign.json"), made_by_hero);
+  EXPECT_EQ(hero::test::readTextFile(out / "campaign.json"), made_by_hero);
   EXPECT_FALSE(fs::exists(out / "wall_time.json"));
 }
 
@@ -135,19 +129,19 @@ TEST(CampaignRuns, SigtermStopsTheRunsAndReportsTheFinishedOnesAsIncomplete) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
-  const nlohmann::json j = nlohmann::json::parse(read(out / "campaign.json"));
+  const nlohmann::json j = nlohmann::json::parse(hero::test::readTextFile(out / "campaign.json"));
   EXPECT_FALSE(j["complete"]);
   EXPECT_EQ(j["runs_planned"], 2);
   EXPECT_EQ(j["runs_finished"], 1);
   EXPECT_TRUE(j["runs"][0]["finished"]);
   EXPECT_FALSE(j["runs"][1]["finished"]);
-  EXPECT_THAT(read(out / "campaign.md"), HasSubstr("**INCOMPLETE**"));
-  EXPECT_THAT(read(out / "campaign.md"), HasSubstr("interrupted"));
+  EXPECT_THAT(hero::test::readTextFile(out / "campaign.md"), HasSubstr("**INCOMPLETE**"));
+  EXPECT_THAT(hero::test::readTextFile(out / "campaign.md"), HasSubstr("interrupted"));
   // The child was stopped before it finished: it wrote its folder, marked interrupted, and the
   // campaign counts it as not finished (a resumed campaign makes it again).
   const fs::path stopped = out / "runs" / "mine_entrance_short_s1_vio_only" / "summary.json";
   ASSERT_TRUE(fs::exists(stopped));
-  EXPECT_EQ(nlohmann::json::parse(read(stopped))["interrupted"], "SIGTERM");
+  EXPECT_EQ(nlohmann::json::parse(hero::test::readTextFile(stopped))["interrupted"], "SIGTERM");
 }
 
 }  // namespace

@@ -11,13 +11,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "tests/support/text_file.hpp"
 
 extern char** environ;
 
@@ -27,13 +27,6 @@ namespace fs = std::filesystem;
 
 const fs::path kDir = SIGNALS_TEST_DIR;
 const std::string kHero = HERO_BINARY;
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Starts hero with `argv`; its stderr goes to `stderr_file` when one is given.
 pid_t spawn(std::vector<std::string> argv, const fs::path& stderr_file = {}) {
@@ -54,7 +47,7 @@ pid_t spawn(std::vector<std::string> argv, const fs::path& stderr_file = {}) {
 
 // The simulated time of hero fly's latest progress line in `file` (-1 when none yet).
 double flownSeconds(const fs::path& file) {
-  const std::string text = read(file);
+  const std::string text = hero::test::readTextFile(file);
   const std::size_t at = text.rfind("hero fly: ");
   if (at == std::string::npos) return -1.0;
   double t = -1.0;
@@ -68,7 +61,7 @@ int exitCode(pid_t pid) {
 }
 
 std::size_t lines(const fs::path& p) {
-  const std::string s = read(p);
+  const std::string s = hero::test::readTextFile(p);
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
 }
 
@@ -90,7 +83,8 @@ TEST(Signals, SigtermEndsHeroExploreWithACompleteRunFolder) {
   kill(pid, SIGTERM);
   ASSERT_EQ(exitCode(pid), 128 + SIGTERM);
 
-  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  const nlohmann::json summary =
+      nlohmann::json::parse(hero::test::readTextFile(out / "summary.json"));
   EXPECT_EQ(summary["interrupted"], "SIGTERM");
   EXPECT_GT(summary["sim_time_s"].get<double>(), 1.0);
   EXPECT_LT(summary["sim_time_s"].get<double>(), 90.0) << "the run ended before the signal";
@@ -125,7 +119,8 @@ TEST(Signals, SigintEndsHeroFlyWithACompleteRunFolder) {
   }
   kill(pid, SIGINT);
   ASSERT_EQ(exitCode(pid), 128 + SIGINT);
-  const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+  const nlohmann::json summary =
+      nlohmann::json::parse(hero::test::readTextFile(out / "summary.json"));
   EXPECT_EQ(summary["interrupted"], "SIGINT");
   EXPECT_GT(summary["sim_time_s"].get<double>(), 3.0);
   EXPECT_LT(summary["sim_time_s"].get<double>(), 116.0) << "the flight ended before the signal";

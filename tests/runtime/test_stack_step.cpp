@@ -5,8 +5,6 @@
 #include <pcl/point_cloud.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -18,6 +16,7 @@
 #include "estimation/sensor_checks/lidar_checks.hpp"
 #include "executive/bt/tree.hpp"
 #include "runtime/stack_step.hpp"
+#include "tests/runtime/tree_file.hpp"
 
 using namespace hero;
 using hero::runtime::ActInputs;
@@ -29,15 +28,6 @@ namespace {
 
 constexpr TimeUs kControlUs = 5'000;
 constexpr TimeUs kOdometryUs = 50'000;
-
-std::string writeTree(const std::string& name, const std::string& body) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("hero_test_stack_step_" + name + ".xml");
-  std::ofstream(path) << "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
-                      << "  <BehaviorTree ID=\"Main\">\n    " << body
-                      << "\n  </BehaviorTree>\n</root>\n";
-  return path.string();
-}
 
 StackConfig config(const std::optional<std::string>& tree_path) {
   StackConfig c;
@@ -119,7 +109,7 @@ pcl::PointCloud<estimation::LidarPoint> wallAhead() {
 }
 
 TEST(StackStep, TheTreeIsTickedInTheFirstPeriodAndThenAtItsRate) {
-  Rig rig(writeTree("rate", "<Hover/>"));
+  Rig rig(hero::test::writeMainTree("rate", "<Hover/>"));
   std::vector<TimeUs> ticked_at;
   for (int i = 0; i < 200; ++i) {
     if (rig.period().ticked) ticked_at.push_back(rig.t);
@@ -136,7 +126,8 @@ TEST(StackStep, TheTreeIsTickedInTheFirstPeriodAndThenAtItsRate) {
 }
 
 TEST(StackStep, ATreesReinitRequestReachesTheLogicAndIsReportedByTheNextEstimateOnly) {
-  Rig rig(writeTree("reinit", "<Sequence><RequestReinit streams=\"s1\"/><Hover/></Sequence>"));
+  Rig rig(hero::test::writeMainTree(
+      "reinit", "<Sequence><RequestReinit streams=\"s1\"/><Hover/></Sequence>"));
   ASSERT_TRUE(rig.period().ticked);  // the tree asks here, after this period's estimate
   EXPECT_FALSE(rig.reported("s1"));
   EXPECT_EQ(rig.stack.executive().treeReinitRequests(), 1);
@@ -150,7 +141,7 @@ TEST(StackStep, ATreesReinitRequestReachesTheLogicAndIsReportedByTheNextEstimate
 }
 
 TEST(StackStep, AScriptedSetpointIsFlownInsteadOfTheTreesAndTheTreeIsNotTicked) {
-  Rig rig(writeTree("scripted", "<Takeoff height_m=\"1.5\"/>"));
+  Rig rig(hero::test::writeMainTree("scripted", "<Takeoff height_m=\"1.5\"/>"));
   rig.untilPositionGood();
   EXPECT_EQ(rig.stack.executive().ticks(), 0U);
   controllers::ControlSetpoint hover;
@@ -193,7 +184,7 @@ TEST(StackStep, TheAutopilotsAidIsGivenOnlyWhileTheAttitudeIsGood) {
 }
 
 TEST(StackStep, ATickErrorStopsTheTreeAndTheStackGoesOn) {
-  Rig rig(writeTree("error", "<RequestReinit streams=\"no_such_stream\"/>"));
+  Rig rig(hero::test::writeMainTree("error", "<RequestReinit streams=\"no_such_stream\"/>"));
   const Command first = rig.period();
   EXPECT_TRUE(first.ticked);
   EXPECT_TRUE(rig.stack.executive().tickFailed());
@@ -206,7 +197,7 @@ TEST(StackStep, ATickErrorStopsTheTreeAndTheStackGoesOn) {
 }
 
 TEST(StackStep, ScansAreMappedAtHerosPoseOnlyWhileThePositionIsGood) {
-  Rig rig(writeTree("scans", "<Hover/>"));
+  Rig rig(hero::test::writeMainTree("scans", "<Hover/>"));
   rig.period();
   rig.stack.addScan(wallAhead(), rig.t);
   EXPECT_EQ(rig.stack.executive().mobility()->stats().scans_inserted, 0U);
@@ -227,9 +218,10 @@ const bt::Entry& entry(StackStep& stack, const char* key) {
 }
 
 TEST(StackStep, TheTreeReadsTheBatteryTheArmedStateAndTheOperatorsCommand) {
-  Rig rig(writeTree("outside",
-                    "<ReactiveSequence><Script code=\"low := battery_fraction &lt; 0.3; home := "
-                    "operator_command == OperatorReturnHome\"/><Hover/></ReactiveSequence>"));
+  Rig rig(hero::test::writeMainTree(
+      "outside",
+      "<ReactiveSequence><Script code=\"low := battery_fraction &lt; 0.3; home := "
+      "operator_command == OperatorReturnHome\"/><Hover/></ReactiveSequence>"));
   rig.period();  // NaN battery (unknown): no comparison holds
   EXPECT_FALSE(entry(rig.stack, "low").value.b);
   EXPECT_FALSE(entry(rig.stack, "home").value.b);

@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -16,6 +14,7 @@
 #include "estimation/resiliency_event.hpp"
 #include "runtime/estimator_step.hpp"
 #include "runtime/executive_step.hpp"
+#include "tests/runtime/tree_file.hpp"
 
 using namespace hero;
 
@@ -73,15 +72,6 @@ TEST(EstimatorStep, AnExecutivesReinitRequestIsReportedByTheNextEstimate) {
   EXPECT_THROW(step.requestReinit(selection, 11'000), std::invalid_argument);
 }
 
-std::string writeTree(const std::string& name, const std::string& body) {
-  const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / ("hero_test_step_halves_" + name + ".xml");
-  std::ofstream(path) << "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
-                      << "  <BehaviorTree ID=\"Main\">\n    " << body
-                      << "\n  </BehaviorTree>\n</root>\n";
-  return path.string();
-}
-
 runtime::ExecutiveConfig withTree(const std::string& tree_path) {
   runtime::ExecutiveConfig c;
   c.controller.nominal_dt_s = 0.005;
@@ -94,8 +84,8 @@ runtime::ExecutiveConfig withTree(const std::string& tree_path) {
 TEST(ExecutiveStep, TheTreesReinitGoesToItsTargetWithTheTicksTime) {
   std::vector<std::pair<std::vector<std::string>, TimeUs>> asked;
   runtime::ExecutiveStep step(
-      withTree(
-          writeTree("target", "<Sequence><RequestReinit streams=\"lio\"/><Hover/></Sequence>")),
+      withTree(hero::test::writeMainTree(
+          "target", "<Sequence><RequestReinit streams=\"lio\"/><Hover/></Sequence>")),
       [&](const mobility::ReinitSelection& selection, TimeUs now_us) {
         asked.emplace_back(selection.names, now_us);
         return 1;
@@ -110,8 +100,9 @@ TEST(ExecutiveStep, TheTreesReinitGoesToItsTargetWithTheTicksTime) {
 }
 
 TEST(ExecutiveStep, AMissionWithoutAReinitTargetIsRefused) {
-  EXPECT_THROW(runtime::ExecutiveStep(withTree(writeTree("no_target", "<Hover/>")), {}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      runtime::ExecutiveStep(withTree(hero::test::writeMainTree("no_target", "<Hover/>")), {}),
+      std::invalid_argument);
   runtime::ExecutiveConfig scripted;
   scripted.controller.nominal_dt_s = 0.005;
   EXPECT_NO_THROW(runtime::ExecutiveStep(scripted, {}));
